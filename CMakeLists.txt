@@ -1,0 +1,103 @@
+cmake_minimum_required(VERSION 3.22)
+project(uavmarl VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release with -O3 -march=native unless told otherwise: the simulator and the
+# networks are the product's speed, and the machines that run it build it.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(UAVMARL_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+option(UAVMARL_TESTS "Build the GoogleTest suite" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(UAVMARL_NATIVE)
+  add_compile_options(-march=native)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+# Everything a user needs at run time is compiled in (scenario, presets), so the
+# binary never reads the source tree.
+set(UAVMARL_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+# embed_text_file(SOURCE SYMBOL OUTPUT): compiles a text file into the library
+# as `extern const char* const uavmarl::embedded::SYMBOL`, so the product never
+# reads the source tree at run time. Re-runs when the file changes.
+function(embed_text_file source symbol output)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  file(READ ${source} content)
+  set(delimiter "uavmarl_embed")
+  file(WRITE ${UAVMARL_GENERATED_DIR}/${output}
+    "// Generated from ${source}; do not edit.\n"
+    "namespace uavmarl::embedded {\n"
+    "extern const char* const ${symbol};\n"
+    "const char* const ${symbol} = R\"${delimiter}(${content})${delimiter}\";\n"
+    "}  // namespace uavmarl::embedded\n")
+endfunction()
+embed_text_file(${CMAKE_SOURCE_DIR}/experiments/scenarios/brussels_facilities.csv
+                kBrusselsFacilitiesCsv embedded_brussels.cpp)
+embed_text_file(${CMAKE_SOURCE_DIR}/experiments/presets/paper-table.ini
+                kPaperTablePresetIni embedded_paper_table.cpp)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE UAVMARL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT UAVMARL_GIT_COMMIT)
+  set(UAVMARL_GIT_COMMIT "unknown")
+endif()
+configure_file(core/version.cpp.in ${UAVMARL_GENERATED_DIR}/version.cpp @ONLY)
+
+# core: simulator, networks, pools, HDF5 I/O, configuration, registry.
+# Shared, so that plug-ins loaded with dlopen link the same registry and types.
+file(GLOB_RECURSE UAVMARL_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+add_library(uavmarl_core SHARED
+  ${UAVMARL_CORE_SOURCES}
+  ${UAVMARL_GENERATED_DIR}/embedded_brussels.cpp
+  ${UAVMARL_GENERATED_DIR}/embedded_paper_table.cpp
+  ${UAVMARL_GENERATED_DIR}/version.cpp)
+target_include_directories(uavmarl_core PUBLIC ${CMAKE_SOURCE_DIR})
+# HDF5 is public: core/io headers expose hid_t.
+target_link_libraries(uavmarl_core
+  PUBLIC Eigen3::Eigen TBB::tbb Boost::headers Threads::Threads ${HDF5_C_LIBRARIES})
+target_include_directories(uavmarl_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
+
+# algorithms: learning algorithms built into the executable.
+file(GLOB_RECURSE UAVMARL_ALGO_SOURCES CONFIGURE_DEPENDS algorithms/*.cpp)
+if(UAVMARL_ALGO_SOURCES)
+  add_library(uavmarl_algorithms STATIC ${UAVMARL_ALGO_SOURCES})
+  target_link_libraries(uavmarl_algorithms PUBLIC uavmarl_core)
+else()
+  add_library(uavmarl_algorithms INTERFACE)
+  target_link_libraries(uavmarl_algorithms INTERFACE uavmarl_core)
+endif()
+
+# Plug-ins are shared libraries in <build>/plugins, next to the executable.
+set(UAVMARL_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
+add_subdirectory(plugins)
+
+file(GLOB UAVMARL_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+list(REMOVE_ITEM UAVMARL_CLI_SOURCES ${CMAKE_SOURCE_DIR}/cli/main.cpp)
+add_library(uavmarl_cli STATIC ${UAVMARL_CLI_SOURCES})
+target_link_libraries(uavmarl_cli PUBLIC uavmarl_algorithms uavmarl_plugin_loader uavmarl_core
+                      Boost::program_options)
+add_executable(uavmarl cli/main.cpp)
+target_link_libraries(uavmarl PRIVATE uavmarl_cli)
+set_target_properties(uavmarl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(uavmarl uavmarl_default_plugins)
+
+install(TARGETS uavmarl uavmarl_core RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
+
+if(UAVMARL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

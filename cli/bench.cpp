@@ -1,0 +1,82 @@
+// `uavmarl bench SUITE`: measured throughput, medians of repeated runs, printed as a
+// table and, with --out, written to /bench. Suites: env.
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "core/bench/bench_keys.h"
+#include "core/bench/env_bench.h"
+#include "core/config/run_keys.h"
+#include "core/env/env_keys.h"
+#include "core/error.h"
+#include "core/exec/threads.h"
+#include "core/io/atomic_file.h"
+#include "core/results/bench_writer.h"
+#include "core/results/run_metadata.h"
+
+namespace uavmarl::cli {
+namespace {
+
+const CommandOptions kBenchOptions{.switches = {{"overwrite", "replace an existing --out file"}},
+                                   .values = {}};
+
+void print_rows(const std::vector<BenchRow>& rows) {
+  std::printf("  %-20s %5s %7s %16s %16s %16s %8s\n", "figure", "N", "threads", "median", "min",
+              "max", "ratio");
+  for (const BenchRow& r : rows) {
+    std::printf("  %-20s %5d %7d %16.0f %16.0f %16.0f %8.2f  %s\n", r.name.c_str(), r.fleet_size,
+                r.threads, r.median, r.min, r.max, r.ratio, r.unit.c_str());
+  }
+}
+
+}  // namespace
+
+int run_bench(const Args& args) {
+  const bool has_suite = !args.empty() && !args[0].starts_with("-");
+  const std::string suite = has_suite ? args[0] : "";
+  const Args rest(args.begin() + (has_suite ? 1 : 0), args.end());
+  config::Schema schema;
+  config::declare_run_keys(schema);
+  declare_env_keys(schema);
+  declare_bench_keys(schema);
+  const ParsedCommandLine parsed = parse_command_line(schema, "bench", rest, kBenchOptions);
+  if (parsed.help || suite.empty()) {
+    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env\n\n",
+               parsed.help ? stdout : stderr);
+    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env");
+    std::fputs(help_text(schema, "bench", {"bench", "run"}, kBenchOptions).c_str(), stdout);
+    return kExitOk;
+  }
+  if (suite != "env") throw UsageError("bench: unknown suite '" + suite + "'; suites are: env");
+
+  const EnvConfig env = env_config_from(parsed.config);
+  const config::RunSettings run = config::run_settings_from(parsed.config);
+  const BenchSettings settings = bench_settings_from(parsed.config);
+  std::optional<h5::AtomicOutputFile> out;
+  if (!run.out.empty()) {
+    out.emplace(run.out, parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace
+                                                        : h5::ExistingFile::kRefuse);
+  }
+  const int all_threads = resolve_thread_count(run.threads);
+  EnvBenchOptions options;
+  options.thread_counts = all_threads > 1 ? std::vector<int>{1, all_threads} : std::vector<int>{1};
+  options.envs = settings.envs;
+  options.steps_per_repeat = settings.env_steps;
+  options.repeats = settings.repeats;
+  std::printf(
+      "bench env: simulator steps with observations, random actions, %d environments, "
+      "median of %d runs (ratio: speed-up over 1 thread)\n",
+      options.envs, options.repeats);
+  const std::vector<BenchRow> rows = bench_env(env, options);
+  print_rows(rows);
+  if (out) {
+    write_run_metadata(out->file(), {parsed.command_line, parsed.config.to_ini(), "bench-" + suite,
+                                     static_cast<uint64_t>(run.seed), all_threads});
+    write_bench(out->file(), rows);
+    out->commit();
+    std::printf("results: %s\n", run.out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace uavmarl::cli

@@ -1,0 +1,19 @@
+#include "cli/registry_setup.h"
+
+#include "cli/options.h"
+#include "plugins/plugin_loader.h"
+
+namespace uavmarl::cli {
+
+Registry& registry_for(const Args& args) {
+  static Registry registry;  // one per process: plug-ins stay loaded
+  static bool loaded = false;
+  if (!loaded) {
+    loaded = true;
+    load_plugins_from(registry, default_plugin_directory());
+    for (const std::string& path : plugin_paths(args)) load_plugin(registry, path);
+  }
+  return registry;
+}
+
+}  // namespace uavmarl::cli

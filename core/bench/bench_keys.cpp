@@ -1,0 +1,26 @@
+#include "core/bench/bench_keys.h"
+
+namespace uavmarl {
+
+void declare_bench_keys(config::Schema& schema) {
+  schema.add(config::integer_key("bench.repeats", 5, "runs",
+                                 "Repeated measurements per figure; the median is reported")
+                 .at_least(1)
+                 .with_alias("repeats"));
+  schema.add(config::integer_key("bench.env_steps", 4000, "steps",
+                                 "Steps of every environment per measurement (bench env)")
+                 .at_least(1));
+  schema.add(config::integer_key("bench.envs", 64, "environments",
+                                 "Environments stepped together (bench env)")
+                 .at_least(1));
+}
+
+BenchSettings bench_settings_from(const config::Config& config) {
+  BenchSettings s;
+  s.repeats = config.get_int("bench.repeats");
+  s.env_steps = config.get_int("bench.env_steps");
+  s.envs = config.get_int("bench.envs");
+  return s;
+}
+
+}  // namespace uavmarl

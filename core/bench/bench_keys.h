@@ -1,0 +1,19 @@
+// Keys of `uavmarl bench`: how long and how often each figure is measured.
+#pragma once
+
+#include "core/config/config.h"
+#include "core/config/schema.h"
+
+namespace uavmarl {
+
+void declare_bench_keys(config::Schema& schema);
+
+struct BenchSettings {
+  int repeats = 5;
+  int env_steps = 4000;
+  int envs = 64;
+};
+
+BenchSettings bench_settings_from(const config::Config& config);
+
+}  // namespace uavmarl

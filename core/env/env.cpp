@@ -1,0 +1,136 @@
+// Construction, reset, the step sequence and the end of an episode (environment.md
+// sections 2, 4 and 6). The phases themselves live in env_moves.cpp, env_service.cpp,
+// env_tasks.cpp and env_comm.cpp; the observation in observation.cpp.
+#include "core/env/env.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace uavmarl {
+
+Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
+    : config_(config), scenario_(std::move(scenario)) {
+  fleet_size_ = config_.fleet_size;
+  obs_size_ = observation_size(config_);
+  const double range_cells = config_.comm_range_m / config_.cell_m;
+  comm_range_cells_sq_ = range_cells * range_cells;
+  const auto clinics = scenario_->clinics().size();
+  const auto cells = static_cast<size_t>(scenario_->width()) * scenario_->height();
+  uavs_.resize(fleet_size_);
+  tasks_.reserve(config_.max_active);
+  inventory_.resize(clinics);
+  restock_open_.resize(clinics);
+  waiting_patients_.resize(clinics);
+  pending_by_depot_.resize(scenario_->depots().size());
+  known_.resize(static_cast<size_t>(fleet_size_) * fleet_size_);
+  rewards_.resize(fleet_size_);
+  permutation_.resize(fleet_size_);
+  cell_stamp_.assign(cells, 0);
+  cell_count_.assign(cells, 0);
+  component_.resize(fleet_size_);
+  stayed_.resize(fleet_size_);
+  sort_keys_.resize(std::max(fleet_size_ + 8, config_.max_active));  // + rank padding
+  obs_context_.pending.resize(config_.max_active);
+  reset(0);
+}
+
+int Env::observation_size(const EnvConfig& config) {
+  constexpr int kOwn = 5, kPerOther = 3, kPerPending = 9, kHeld = 6, kDepot = 2, kClinic = 2,
+                kGlobal = 3;
+  return kOwn + kPerOther * (config.fleet_size - 1) + kPerPending * config.obs_pending_tasks +
+         kHeld + kDepot + kClinic + kGlobal;
+}
+
+void Env::reset(uint64_t seed) {
+  rng_.reseed(seed);
+  t_ = 0;
+  next_task_id_ = 0;
+  last_ = StepResult{};
+  metrics_ = EpisodeMetrics{};
+  metrics_.seed = seed;
+  const int depots = static_cast<int>(scenario_->depots().size());
+  for (int i = 0; i < fleet_size_; ++i) {
+    Uav& uav = uavs_[i];
+    uav.cell = scenario_->depot_cell(i % depots);  // home: depot i mod |D|
+    uav.payload = config_.payload_max;
+    uav.battery_wh = config_.battery_wh;
+    uav.task_id = -1;
+    uav.grounded = false;
+    set_grounded_if_empty(uav);
+  }
+  tasks_.clear();
+  std::fill(inventory_.begin(), inventory_.end(), config_.inventory0);
+  std::fill(restock_open_.begin(), restock_open_.end(), 0);
+  // At reset every UAV knows every position.
+  for (int i = 0; i < fleet_size_; ++i) {
+    for (int j = 0; j < fleet_size_; ++j) known_[i * fleet_size_ + j] = {uavs_[j].cell, 0};
+  }
+  task_log_.clear();
+}
+
+StepResult Env::step(std::span<const int8_t> actions, std::span<float> rewards) {
+  if (last_.done()) throw std::logic_error("Env::step called after the episode ended; reset first");
+  if (static_cast<int>(actions.size()) != fleet_size_ ||
+      static_cast<int>(rewards.size()) != fleet_size_) {
+    throw std::invalid_argument("Env::step: expected " + std::to_string(fleet_size_) +
+                                " actions and rewards");
+  }
+  ++t_;  // 1
+  std::fill(rewards_.begin(), rewards_.end(), 0.0);
+  move_uavs(actions);                  // 2
+  const bool serviced = serve_uavs();  // 3
+  check_deadlines();                   // 4
+  update_inventories();                // 5
+  arrive();                            // 6
+  communicate();                       // 7
+  add_proximity_rewards();             // 8: rewards, termination (observations on demand)
+  metrics_.steps = t_;
+  metrics_.mission_time_s += config_.step_s() + (serviced ? config_.service_s : 0.0);
+  for (int i = 0; i < fleet_size_; ++i) {
+    rewards[i] = static_cast<float>(rewards_[i]);
+    metrics_.episode_return += rewards_[i];
+  }
+  last_ = check_end();
+  if (last_.done()) {
+    metrics_.success = last_.success;
+    metrics_.terminated = last_.terminated;
+    metrics_.truncated = last_.truncated;
+    metrics_.active_at_end = static_cast<int>(tasks_.size());
+  }
+  return last_;
+}
+
+StepResult Env::check_end() {
+  StepResult result;
+  bool anyone_holds = false;
+  bool all_grounded = true;
+  for (const Uav& uav : uavs_) {
+    anyone_holds |= uav.task_id >= 0;
+    all_grounded &= uav.grounded;
+  }
+  if (metrics_.delivered >= config_.tasks_to_complete && !anyone_holds) {
+    result.terminated = true;
+    result.success = true;
+  } else if (all_grounded) {
+    result.terminated = true;
+  }
+  result.truncated = !result.terminated && t_ >= config_.max_steps;
+  return result;
+}
+
+const Task* Env::find_task(int id) const {
+  for (const Task& task : tasks_) {
+    if (task.id == id) return &task;
+  }
+  return nullptr;
+}
+
+void Env::set_grounded_if_empty(Uav& uav) {
+  // Grounded for good once the battery cannot pay for a move. Repeated subtraction of
+  // 0.8 Wh drifts by ulps, so "cannot pay" allows for that: 500 Wh pays exactly 625 moves.
+  const double tolerance_wh = 1e-9 * config_.battery_wh;
+  if (uav.battery_wh < tolerance_wh) uav.battery_wh = 0.0;
+  if (uav.battery_wh < config_.move_wh - tolerance_wh) uav.grounded = true;
+}
+
+}  // namespace uavmarl

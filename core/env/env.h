@@ -1,0 +1,159 @@
+// The medical-delivery environment: one episode of N UAVs on the grid, stepped with the
+// order of environment.md section 4. A pure function of (config, seed, actions): all
+// randomness comes from one Rng reseeded by reset(). Every buffer is sized in the
+// constructor, so reset() and step() never allocate (unless the task log is recording).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/env/env_config.h"
+#include "core/env/episode_metrics.h"
+#include "core/env/rng.h"
+#include "core/env/scenario.h"
+#include "core/env/task.h"
+
+namespace uavmarl {
+
+enum Action : int8_t { kStay = 0, kNorth = 1, kSouth = 2, kEast = 3, kWest = 4 };
+inline constexpr int kActionCount = 5;
+
+struct Uav {
+  Cell cell;
+  int payload = 0;
+  double battery_wh = 0.0;
+  int task_id = -1;  // held task, -1 when none
+  bool grounded = false;
+};
+
+// What one UAV knows of another: last-known cell and the step it was seen.
+struct Sighting {
+  Cell cell;
+  int step = 0;
+};
+
+struct StepResult {
+  bool terminated = false;
+  bool truncated = false;
+  bool success = false;
+  bool done() const { return terminated || truncated; }
+};
+
+class Env {
+ public:
+  Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario);
+
+  static int observation_size(const EnvConfig& config);
+  int observation_size() const { return obs_size_; }
+  int fleet_size() const { return fleet_size_; }
+
+  void reset(uint64_t seed);
+  // Applies one action per UAV (Action values); writes this step's reward per UAV into
+  // `rewards` (fleet_size floats).
+  StepResult step(std::span<const int8_t> actions, std::span<float> rewards);
+  // Observations of every UAV, row-major fleet_size x observation_size (section 7).
+  void write_observations(std::span<float> out) const;
+  void write_observation(int uav, float* out) const;
+
+  // State, for heuristic policies, recording and tests.
+  const EnvConfig& config() const { return config_; }
+  const Scenario& scenario() const { return *scenario_; }
+  int step_count() const { return t_; }
+  bool done() const { return last_.done(); }
+  const std::vector<Uav>& uavs() const { return uavs_; }
+  // Active tasks (pending or held), in creation order.
+  std::span<const Task> active_tasks() const { return {tasks_.data(), tasks_.size()}; }
+  const Task* find_task(int id) const;
+  double inventory(int clinic) const { return inventory_[clinic]; }
+  const Sighting& sighting(int observer, int other) const {
+    return known_[observer * fleet_size_ + other];
+  }
+  const EpisodeMetrics& metrics() const { return metrics_; }
+  const Rng& rng() const { return rng_; }
+
+  // Recording: keeps a row per task created (allocates; off by default).
+  void set_record_tasks(bool on) { record_tasks_ = on; }
+  const std::vector<TaskRecord>& task_log() const { return task_log_; }
+
+  // Test hooks: place the world in a chosen state between steps.
+  Uav& mutable_uav(int i) { return uavs_[i]; }
+  void set_inventory(int clinic, double units) { inventory_[clinic] = units; }
+  // Adds a pending task now (returns its id, or -1 when max_active tasks are active).
+  int inject_task(int clinic, Urgency urgency, bool restock = false);
+
+ private:
+  // Step phases, in order (section 4).
+  void move_uavs(std::span<const int8_t> actions);
+  bool serve_uavs();
+  void refill(int i);
+  bool pick_up(int i);
+  bool deliver(int i);
+  void check_deadlines();
+  void update_inventories();
+  void arrive();
+  void communicate();
+  void relay_knowledge();
+  void add_proximity_rewards();
+  StepResult check_end();
+
+  // Helpers.
+  int create_task(int clinic, Urgency urgency, bool restock);
+  void remove_task(int index);
+  void penalise_violation(const Task& task, int holder);
+  void set_grounded_if_empty(Uav& uav);
+  int nearest_pending_source_distance(Cell from) const;
+  void count_pending_by_depot();
+  bool feasible_on_time(const Task& task) const;
+  Urgency draw_urgency();
+
+  // Observation: what all UAVs' observations share, gathered once per call.
+  struct PendingView {
+    Cell source;
+    Cell target;
+    Urgency urgency = Urgency::kStandard;
+    float remaining = 0.0f;
+    uint64_t tie_key = 0;
+  };
+  struct ObservationContext {
+    float inv_w = 0, inv_h = 0, inv_max_steps = 0, inv_standard = 0;
+    float active_fraction = 0, pending_fraction = 0;
+    int pending_count = 0;
+    std::vector<PendingView> pending;  // capacity max_active
+  };
+  void gather_observation_context() const;
+  void write_observation_in_context(int uav, float* out) const;
+
+  EnvConfig config_;
+  std::shared_ptr<const Scenario> scenario_;
+  int fleet_size_ = 0;
+  int obs_size_ = 0;
+  double comm_range_cells_sq_ = 0.0;
+
+  Rng rng_;
+  int t_ = 0;
+  int next_task_id_ = 0;
+  StepResult last_;
+  EpisodeMetrics metrics_;
+  std::vector<Uav> uavs_;
+  std::vector<Task> tasks_;  // capacity max_active
+  std::vector<double> inventory_;
+  std::vector<uint8_t> restock_open_;
+  std::vector<int> pending_by_depot_;
+  std::vector<Sighting> known_;  // fleet_size x fleet_size
+  std::vector<double> rewards_;  // this step, per UAV
+  std::vector<int> permutation_;
+  std::vector<int> waiting_patients_;
+  std::vector<uint32_t> cell_stamp_;  // conflict detection: stamp_ of the last visit
+  std::vector<int> cell_count_;
+  uint32_t stamp_ = 0;                       // grows every step, across episodes
+  std::vector<int> component_;               // relay: union-find parents
+  std::vector<uint8_t> stayed_;              // this step: the UAV's effective action was stay
+  mutable std::vector<uint64_t> sort_keys_;  // observation scratch
+  mutable ObservationContext obs_context_;
+  bool record_tasks_ = false;
+  std::vector<TaskRecord> task_log_;
+};
+
+}  // namespace uavmarl

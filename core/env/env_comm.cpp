@@ -1,0 +1,73 @@
+// Step phase 7 and the proximity reward of phase 8. UAVs see each other only within
+// comm.range_m (cell centres, Euclidean); with comm.relay, what one UAV knows spreads over
+// its connected component, so each member ends with the freshest sighting any member had.
+#include "core/env/env.h"
+
+namespace uavmarl {
+namespace {
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+}  // namespace
+
+void Env::communicate() {
+  const int n = fleet_size_;
+  for (int i = 0; i < n; ++i) {
+    known_[i * n + i] = {uavs_[i].cell, t_};
+    component_[i] = i;
+  }
+  for (int i = 0; i < n; ++i) {
+    const Cell a = uavs_[i].cell;
+    for (int j = i + 1; j < n; ++j) {
+      const Cell b = uavs_[j].cell;
+      const int dx = a.x - b.x;
+      const int dy = a.y - b.y;
+      if (dx * dx + dy * dy > comm_range_cells_sq_) continue;
+      ++metrics_.comm_contacts;
+      known_[i * n + j] = {b, t_};
+      known_[j * n + i] = {a, t_};
+      if (config_.comm_relay) component_[find_root(component_, i)] = find_root(component_, j);
+    }
+  }
+  if (config_.comm_relay) relay_knowledge();
+}
+
+void Env::relay_knowledge() {
+  const int n = fleet_size_;
+  for (int i = 0; i < n; ++i) component_[i] = find_root(component_, i);
+  for (int k = 0; k < n; ++k) {  // what the component of each member knows of UAV k
+    for (int root = 0; root < n; ++root) {
+      if (component_[root] != root) continue;
+      const Sighting* freshest = nullptr;
+      for (int m = 0; m < n; ++m) {
+        if (component_[m] != root) continue;
+        const Sighting& s = known_[m * n + k];
+        if (freshest == nullptr || s.step > freshest->step) freshest = &s;
+      }
+      const Sighting best = *freshest;
+      for (int m = 0; m < n; ++m) {
+        if (component_[m] == root) known_[m * n + k] = best;
+      }
+    }
+  }
+}
+
+void Env::add_proximity_rewards() {
+  count_pending_by_depot();  // pending after this step's arrival
+  const RewardConfig& r = config_.reward;
+  for (int i = 0; i < fleet_size_; ++i) {
+    if (uavs_[i].task_id >= 0) continue;
+    const int d = nearest_pending_source_distance(uavs_[i].cell);
+    if (d < 0) continue;
+    const double closeness = 1.0 - static_cast<double>(d) / r.proximity_cells;
+    if (closeness > 0) rewards_[i] += r.proximity * closeness;
+  }
+}
+
+}  // namespace uavmarl

@@ -1,0 +1,342 @@
+#include "core/env/env_keys.h"
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/config/value_text.h"
+#include "core/error.h"
+
+namespace uavmarl {
+namespace {
+
+using config::KeySpec;
+using config::Value;
+
+constexpr double kProbabilitySumTolerance = 1e-9;
+
+// One key bound to its EnvConfig field: reading and writing the field as a Value.
+struct EnvField {
+  KeySpec spec;
+  std::function<Value(const EnvConfig&)> read;
+  std::function<void(EnvConfig&, const Value&)> write;
+};
+
+Value to_value(int field) { return std::int64_t{field}; }
+Value to_value(double field) { return field; }
+Value to_value(bool field) { return field; }
+Value to_value(const std::string& field) { return field; }
+
+void assign(int& field, const Value& value) {
+  field = static_cast<int>(std::get<std::int64_t>(value));
+}
+void assign(double& field, const Value& value) { field = std::get<double>(value); }
+void assign(bool& field, const Value& value) { field = std::get<bool>(value); }
+void assign(std::string& field, const Value& value) { field = std::get<std::string>(value); }
+
+// `access(env)` returns a reference to the field, for a const or a mutable EnvConfig. The
+// key's default is the field's default in EnvConfig{}, so it is written down only once.
+template <typename Access>
+EnvField bind_access(KeySpec spec, Access access) {
+  static const EnvConfig defaults;
+  spec.default_value = to_value(access(defaults));
+  return {std::move(spec), [access](const EnvConfig& env) { return to_value(access(env)); },
+          [access](EnvConfig& env, const Value& value) { assign(access(env), value); }};
+}
+
+template <typename T>
+EnvField bind(KeySpec spec, T EnvConfig::*member) {
+  return bind_access(
+      std::move(spec), [member](auto& env) -> auto& { return env.*member; });
+}
+
+template <typename T>
+EnvField bind_reward(KeySpec spec, T RewardConfig::*member) {
+  return bind_access(
+      std::move(spec), [member](auto& env) -> auto& { return env.reward.*member; });
+}
+
+template <typename T>
+EnvField bind_urgency(KeySpec spec, std::array<T, kUrgencyCount> EnvConfig::*member,
+                      Urgency urgency) {
+  const auto index = static_cast<std::size_t>(urgency);
+  return bind_access(
+      std::move(spec), [ member, index ](auto& env) -> auto& { return (env.*member)[index]; });
+}
+
+// Declarations without a default: bind_access takes it from EnvConfig.
+KeySpec integer(std::string name, std::string unit, std::string help) {
+  return config::integer_key(std::move(name), 0, std::move(unit), std::move(help));
+}
+KeySpec real(std::string name, std::string unit, std::string help) {
+  return config::real_key(std::move(name), 0.0, std::move(unit), std::move(help));
+}
+KeySpec flag(std::string name, std::string help) {
+  return config::bool_key(std::move(name), false, std::move(help));
+}
+KeySpec text(std::string name, std::string help) {
+  return config::string_key(std::move(name), "", std::move(help));
+}
+
+void add_world_fields(std::vector<EnvField>& fields) {
+  fields.push_back(bind(integer("grid.width", "cells", "Grid width W, west to east").at_least(1),
+                        &EnvConfig::grid_width));
+  fields.push_back(bind(integer("grid.height", "cells", "Grid height, south to north").at_least(1),
+                        &EnvConfig::grid_height));
+  fields.push_back(
+      bind(real("grid.cell_m", "m", "Side of a grid cell").above(0), &EnvConfig::cell_m));
+  fields.push_back(bind(text("scenario.file",
+                             "Facility table (CSV: name,role,lat,lon); empty = the built-in "
+                             "Brussels facilities")
+                            .with_alias("scenario"),
+                        &EnvConfig::scenario_file));
+  fields.push_back(
+      bind(real("scenario.center_lat", "deg", "Latitude of the grid centre").in_range(-90, 90),
+           &EnvConfig::center_lat));
+  fields.push_back(
+      bind(real("scenario.center_lon", "deg", "Longitude of the grid centre").in_range(-180, 180),
+           &EnvConfig::center_lon));
+  fields.push_back(bind(
+      integer("scenario.depots", "depots", "Depots D: the first D depot rows of the facility table")
+          .at_least(1),
+      &EnvConfig::depots));
+  fields.push_back(bind(integer("scenario.clinics", "clinics",
+                                "Clinics H: the first H clinic rows of the facility table")
+                            .at_least(1),
+                        &EnvConfig::clinics));
+}
+
+void add_uav_fields(std::vector<EnvField>& fields) {
+  fields.push_back(
+      bind(integer("fleet.size", "UAVs", "Fleet size N").at_least(1).with_alias("fleet"),
+           &EnvConfig::fleet_size));
+  fields.push_back(
+      bind(real("uav.speed_mps", "m/s", "Cruise speed; a step lasts cell_m / speed").above(0),
+           &EnvConfig::speed_mps));
+  fields.push_back(
+      bind(integer("uav.payload_max", "units", "Payload capacity of a UAV").at_least(1),
+           &EnvConfig::payload_max));
+  fields.push_back(bind(real("uav.battery_wh", "Wh", "Battery energy at the start").at_least(0),
+                        &EnvConfig::battery_wh));
+  fields.push_back(
+      bind(real("uav.move_wh", "Wh", "Energy of one move").at_least(0), &EnvConfig::move_wh));
+  fields.push_back(
+      bind(real("uav.service_wh", "Wh", "Energy of one pickup or delivery").at_least(0),
+           &EnvConfig::service_wh));
+  fields.push_back(
+      bind(real("uav.service_s", "s", "Time added to a step in which any UAV picks up or delivers")
+               .at_least(0),
+           &EnvConfig::service_s));
+}
+
+void add_task_fields(std::vector<EnvField>& fields) {
+  const std::array<const char*, kUrgencyCount> names = {"critical", "urgent", "standard"};
+  for (int u = 0; u < kUrgencyCount; ++u) {
+    const std::string name = names[static_cast<std::size_t>(u)];
+    fields.push_back(
+        bind_urgency(real("tasks.p_" + name, "",
+                          "Probability that a new task is " + name + " (the three sum to 1)")
+                         .in_range(0, 1),
+                     &EnvConfig::urgency_probability, static_cast<Urgency>(u)));
+  }
+  for (int u = 0; u < kUrgencyCount; ++u) {
+    const std::string name = names[static_cast<std::size_t>(u)];
+    fields.push_back(
+        bind_urgency(integer("tasks.deadline_" + name, "steps",
+                             "Deadline of a task of class " + name + ", from its creation")
+                         .at_least(1),
+                     &EnvConfig::deadline_steps, static_cast<Urgency>(u)));
+  }
+  fields.push_back(bind(
+      real("tasks.arrival_rate", "1/step", "Probability lambda that a new task arrives at a step")
+          .in_range(0, 1)
+          .with_alias("arrival-rate"),
+      &EnvConfig::arrival_rate));
+  fields.push_back(bind(integer("tasks.max_active", "tasks",
+                                "Most tasks active (pending or carried) at once; arrivals "
+                                "beyond are dropped")
+                            .at_least(1),
+                        &EnvConfig::max_active));
+}
+
+void add_clinic_fields(std::vector<EnvField>& fields) {
+  fields.push_back(
+      bind(real("clinic.inventory0", "units", "Inventory of a clinic at the start").at_least(0),
+           &EnvConfig::inventory0));
+  fields.push_back(bind(real("clinic.consumption", "units/step",
+                             "Base consumption rho, scaled by 1 + waiting patients / 10")
+                            .at_least(0),
+                        &EnvConfig::consumption));
+  fields.push_back(bind(real("clinic.restock_threshold", "units",
+                             "Inventory below which a clinic raises a restock task")
+                            .at_least(0),
+                        &EnvConfig::restock_threshold));
+  fields.push_back(bind(
+      real("clinic.units_per_delivery", "units", "Inventory added by delivering a patient's task")
+          .at_least(0),
+      &EnvConfig::units_per_delivery));
+  fields.push_back(
+      bind(real("clinic.restock_units", "units", "Inventory added by delivering a restock task")
+               .at_least(0),
+           &EnvConfig::restock_units));
+  fields.push_back(
+      bind(real("comm.range_m", "m", "UAVs closer than this (cell centres) exchange positions")
+               .at_least(0),
+           &EnvConfig::comm_range_m));
+  fields.push_back(bind(flag("comm.relay", "Spread positions over connected groups of UAVs"),
+                        &EnvConfig::comm_relay));
+}
+
+void add_reward(std::vector<EnvField>& fields, const char* name, const char* unit, const char* help,
+                double RewardConfig::*member) {
+  fields.push_back(bind_reward(real(std::string("reward.") + name, unit, help), member));
+}
+
+void add_reward_fields(std::vector<EnvField>& fields) {
+  add_reward(fields, "delivery", "", "Delivery, on time or late (to the deliverer)",
+             &RewardConfig::delivery);
+  add_reward(fields, "critical_bonus", "", "Bonus for a critical delivery on time",
+             &RewardConfig::critical_bonus);
+  add_reward(fields, "urgent_bonus", "", "Bonus for an urgent delivery on time",
+             &RewardConfig::urgent_bonus);
+  add_reward(fields, "early", "", "Early delivery, x (t_deadline - t) / deadline(u)",
+             &RewardConfig::early);
+  add_reward(fields, "deadline_violation", "",
+             "A task expires pending (split over all UAVs) or goes late (to its holder)",
+             &RewardConfig::deadline_violation);
+  add_reward(fields, "mortality", "", "A critical task expires or goes late (on top)",
+             &RewardConfig::mortality);
+  add_reward(fields, "proximity", "",
+             "No task held: x max(0, 1 - d / proximity_cells) to the nearest pending source",
+             &RewardConfig::proximity);
+  fields.push_back(bind_reward(
+      integer("reward.proximity_cells", "cells", "Distance at which the proximity reward reaches 0")
+          .at_least(1),
+      &RewardConfig::proximity_cells));
+  add_reward(fields, "pickup", "", "Pickup", &RewardConfig::pickup);
+  add_reward(fields, "priority_claim", "", "Pickup of an urgent or critical task (on top)",
+             &RewardConfig::priority_claim);
+  add_reward(fields, "distance_reduction", "1/cell",
+             "Per cell of distance gained towards the UAV's target",
+             &RewardConfig::distance_reduction);
+  add_reward(fields, "progress", "", "Moving closer to the held task's clinic",
+             &RewardConfig::progress);
+  add_reward(fields, "refill", "", "Refill at a depot (payload was below max)",
+             &RewardConfig::refill);
+  add_reward(fields, "depot_visit", "", "Moving onto a depot with payload <= max / 2",
+             &RewardConfig::depot_visit);
+  add_reward(fields, "move_cost", "", "Each move", &RewardConfig::move_cost);
+  add_reward(fields, "idle", "", "Each stay off a depot cell", &RewardConfig::idle);
+}
+
+void add_episode_fields(std::vector<EnvField>& fields) {
+  fields.push_back(bind(integer("mission.tasks_to_complete", "tasks",
+                                "Deliveries for mission success (with no task held)")
+                            .at_least(1),
+                        &EnvConfig::tasks_to_complete));
+  fields.push_back(
+      bind(integer("mission.max_steps", "steps", "Episode time-out (truncation)").at_least(1),
+           &EnvConfig::max_steps));
+  fields.push_back(bind(integer("obs.pending_tasks", "tasks",
+                                "Nearest pending tasks in each observation (zero-filled)")
+                            .at_least(1),
+                        &EnvConfig::obs_pending_tasks));
+}
+
+std::vector<EnvField> make_env_fields() {
+  std::vector<EnvField> fields;
+  add_world_fields(fields);
+  add_uav_fields(fields);
+  add_task_fields(fields);
+  add_clinic_fields(fields);
+  add_reward_fields(fields);
+  add_episode_fields(fields);
+  return fields;
+}
+
+const std::vector<EnvField>& env_fields() {
+  static const std::vector<EnvField> fields = make_env_fields();
+  return fields;
+}
+
+const EnvField& field_named(std::string_view name) {
+  for (const auto& field : env_fields()) {
+    if (field.spec.name == name) return field;
+  }
+  throw std::logic_error("no environment key '" + std::string(name) + "'");
+}
+
+// "tasks.p_critical = 0.25 (command line)" for a key of a cross-key message; the origin
+// is known only when the EnvConfig came from a Config.
+using DescribeKey = std::function<std::string(std::string_view key)>;
+
+std::string key_equals_value(const EnvConfig& env, std::string_view key) {
+  const EnvField& field = field_named(key);
+  return std::string(key) + " = " + config::format_value(field.read(env), field.spec.type);
+}
+
+void check_probability_sum(const EnvConfig& env, const DescribeKey& describe) {
+  double sum = 0.0;
+  for (double p : env.urgency_probability) sum += p;
+  if (std::abs(sum - 1.0) <= kProbabilitySumTolerance) return;
+  throw UsageError(
+      "tasks.p_critical + tasks.p_urgent + tasks.p_standard must sum to 1 (within 1e-9), got " +
+      config::format_real(sum) + ": " + describe("tasks.p_critical") + ", " +
+      describe("tasks.p_urgent") + ", " + describe("tasks.p_standard"));
+}
+
+void check_facilities_fit_grid(const EnvConfig& env, const DescribeKey& describe) {
+  const std::int64_t cells = std::int64_t{env.grid_width} * env.grid_height;
+  const std::int64_t facilities = std::int64_t{env.depots} + env.clinics;
+  if (facilities <= cells) return;
+  throw UsageError("scenario.depots + scenario.clinics (" + std::to_string(facilities) +
+                   ") exceed the grid's cells (" + std::to_string(cells) +
+                   "), and each facility needs a cell of its own: " + describe("scenario.depots") +
+                   ", " + describe("scenario.clinics") + ", " + describe("grid.width") + ", " +
+                   describe("grid.height"));
+}
+
+void check_cross_key_rules(const EnvConfig& env, const DescribeKey& describe) {
+  check_probability_sum(env, describe);
+  check_facilities_fit_grid(env, describe);
+}
+
+}  // namespace
+
+void declare_env_keys(config::Schema& schema) {
+  for (const auto& field : env_fields()) schema.add(field.spec);
+}
+
+EnvConfig env_config_from(const config::Config& config) {
+  EnvConfig env;
+  for (const auto& field : env_fields()) field.write(env, config.value(field.spec.name));
+  check_cross_key_rules(env, [&](std::string_view key) {
+    return key_equals_value(env, key) + " (" + config.origin(key) + ")";
+  });
+  return env;
+}
+
+void set_env_keys(config::Config& config, const EnvConfig& env) {
+  for (const auto& field : env_fields()) {
+    config.set(field.spec.name, config::format_value(field.read(env), field.spec.type),
+               "EnvConfig");
+  }
+}
+
+void validate_env_config(const EnvConfig& env) {
+  for (const auto& field : env_fields()) {
+    const Value value = field.read(env);
+    const std::string problem = config::value_problem(field.spec, value);
+    if (problem.empty()) continue;
+    throw UsageError(field.spec.name + ": '" + config::format_value(value, field.spec.type) + "' " +
+                     problem +
+                     " (origin: EnvConfig); allowed: " + config::describe_allowed(field.spec));
+  }
+  check_cross_key_rules(env, [&](std::string_view key) { return key_equals_value(env, key); });
+}
+
+}  // namespace uavmarl

@@ -1,0 +1,97 @@
+// Step phase 2: moves, all UAVs at once, with the energy they cost and the rewards tied
+// to moving (distance reduction, progress, depot visit, movement cost, idling).
+#include "core/env/env.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace uavmarl {
+namespace {
+
+constexpr int kDx[kActionCount] = {0, 0, 0, 1, -1};
+constexpr int kDy[kActionCount] = {0, 1, -1, 0, 0};
+
+}  // namespace
+
+void Env::count_pending_by_depot() {
+  std::fill(pending_by_depot_.begin(), pending_by_depot_.end(), 0);
+  for (const Task& task : tasks_) {
+    if (task.holder < 0) ++pending_by_depot_[task.source_depot];
+  }
+}
+
+int Env::nearest_pending_source_distance(Cell from) const {
+  int best = -1;
+  for (int d = 0; d < static_cast<int>(pending_by_depot_.size()); ++d) {
+    if (pending_by_depot_[d] == 0) continue;
+    const int distance = manhattan(from, scenario_->depot_cell(d));
+    if (best < 0 || distance < best) best = distance;
+  }
+  return best;
+}
+
+void Env::move_uavs(std::span<const int8_t> actions) {
+  count_pending_by_depot();  // targets are those at the start of the step
+  const RewardConfig& r = config_.reward;
+  const double half_payload = config_.payload_max / 2.0;
+  for (int i = 0; i < fleet_size_; ++i) {
+    Uav& uav = uavs_[i];
+    const int action = actions[i];
+    if (action < 0 || action >= kActionCount) {
+      throw std::invalid_argument("Env::step: action " + std::to_string(action) + " of UAV " +
+                                  std::to_string(i) + " is not in [0, 4]");
+    }
+    const Cell next{uav.cell.x + kDx[action], uav.cell.y + kDy[action]};
+    const bool on_grid =
+        next.x >= 0 && next.y >= 0 && next.x < scenario_->width() && next.y < scenario_->height();
+    // Grounded UAVs ignore their actions; a move off the grid counts as a stay.
+    const bool moves = !uav.grounded && action != kStay && on_grid;
+    stayed_[i] = !moves;
+    if (!moves) {
+      if (scenario_->depot_at(uav.cell) < 0) rewards_[i] += r.idle;
+      continue;
+    }
+    const Cell before = uav.cell;
+    int distance_before = -1;
+    int distance_after = -1;
+    if (const Task* task = uav.task_id >= 0 ? find_task(uav.task_id) : nullptr) {
+      const Cell target = scenario_->clinic_cell(task->target_clinic);
+      distance_before = manhattan(before, target);
+      distance_after = manhattan(next, target);
+    } else {
+      distance_before = nearest_pending_source_distance(before);
+      distance_after = nearest_pending_source_distance(next);
+    }
+    uav.cell = next;
+    uav.battery_wh -= config_.move_wh;
+    metrics_.energy_wh += config_.move_wh;
+    metrics_.distance_km += config_.cell_m / 1000.0;
+    rewards_[i] += r.move_cost;
+    if (distance_before >= 0 && distance_after < distance_before) {
+      rewards_[i] += r.distance_reduction * (distance_before - distance_after);
+      if (uav.task_id >= 0) rewards_[i] += r.progress;
+    }
+    if (scenario_->depot_at(next) >= 0 && scenario_->depot_at(before) < 0 &&
+        uav.payload <= half_payload) {
+      rewards_[i] += r.depot_visit;
+    }
+    set_grounded_if_empty(uav);
+  }
+  // Conflicts: every cell holding two or more UAVs after the moves, once per step.
+  if (++stamp_ == 0) {  // wrapped: forget every old stamp
+    std::fill(cell_stamp_.begin(), cell_stamp_.end(), 0);
+    stamp_ = 1;
+  }
+  for (const Uav& uav : uavs_) {
+    const int cell = scenario_->cell_index(uav.cell);
+    if (cell_stamp_[cell] != stamp_) {
+      cell_stamp_[cell] = stamp_;
+      cell_count_[cell] = 1;
+    } else if (++cell_count_[cell] == 2) {
+      ++metrics_.conflicts;
+    }
+  }
+}
+
+}  // namespace uavmarl

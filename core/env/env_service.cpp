@@ -1,0 +1,109 @@
+// Step phase 3: service at depots and clinics, UAVs visited in a fresh random
+// permutation so that no UAV index is favoured when two compete for the same task.
+#include "core/env/env.h"
+
+#include <algorithm>
+
+namespace uavmarl {
+
+bool Env::serve_uavs() {
+  for (int i = 0; i < fleet_size_; ++i) permutation_[i] = i;
+  for (int i = fleet_size_ - 1; i > 0; --i) {  // Fisher-Yates
+    std::swap(permutation_[i], permutation_[rng_.below(static_cast<uint32_t>(i + 1))]);
+  }
+  bool serviced = false;
+  for (const int i : permutation_) {
+    refill(i);
+    if (uavs_[i].task_id < 0) {
+      serviced |= pick_up(i);
+    } else {
+      serviced |= deliver(i);
+    }
+  }
+  return serviced;
+}
+
+void Env::refill(int i) {
+  Uav& uav = uavs_[i];
+  if (!stayed_[i] || uav.payload >= config_.payload_max) return;
+  if (scenario_->depot_at(uav.cell) < 0) return;
+  uav.payload = config_.payload_max;
+  rewards_[i] += config_.reward.refill;
+}
+
+namespace {
+// Service energy is drawn down to zero but never refused, so a grounded UAV that is
+// already on its target still delivers (environment.md section 2).
+void pay_service(Uav& uav, double service_wh, EpisodeMetrics& metrics) {
+  const double paid = std::min(uav.battery_wh, service_wh);
+  uav.battery_wh -= paid;
+  metrics.energy_wh += paid;
+}
+
+// Highest urgency, then earliest deadline, then lowest id.
+bool picks_before(const Task& a, const Task& b) {
+  if (a.urgency != b.urgency) return a.urgency < b.urgency;
+  if (a.deadline_step != b.deadline_step) return a.deadline_step < b.deadline_step;
+  return a.id < b.id;
+}
+}  // namespace
+
+bool Env::pick_up(int i) {
+  Uav& uav = uavs_[i];
+  if (uav.payload < 1) return false;
+  const int depot = scenario_->depot_at(uav.cell);
+  if (depot < 0) return false;
+  Task* best = nullptr;
+  for (Task& task : tasks_) {
+    if (task.holder >= 0 || task.source_depot != depot) continue;
+    if (best == nullptr || picks_before(task, *best)) best = &task;
+  }
+  if (best == nullptr) return false;
+  best->holder = i;
+  uav.task_id = best->id;
+  uav.payload -= 1;
+  pay_service(uav, config_.service_wh, metrics_);
+  rewards_[i] += config_.reward.pickup;
+  if (best->urgency != Urgency::kStandard) rewards_[i] += config_.reward.priority_claim;
+  if (record_tasks_) {
+    task_log_[best->id].picked_up_step = t_;
+    task_log_[best->id].holder = i;
+  }
+  set_grounded_if_empty(uav);
+  return true;
+}
+
+bool Env::deliver(int i) {
+  Uav& uav = uavs_[i];
+  const int clinic = scenario_->clinic_at(uav.cell);
+  if (clinic < 0) return false;
+  const auto it = std::find_if(tasks_.begin(), tasks_.end(),
+                               [&](const Task& task) { return task.id == uav.task_id; });
+  if (it == tasks_.end() || it->target_clinic != clinic) return false;
+  const Task& task = *it;
+  const RewardConfig& r = config_.reward;
+  const bool on_time = t_ <= task.deadline_step;
+  double reward = r.delivery;
+  if (on_time) {
+    if (task.urgency == Urgency::kCritical) reward += r.critical_bonus;
+    if (task.urgency == Urgency::kUrgent) reward += r.urgent_bonus;
+    reward += r.early * (task.deadline_step - t_) / config_.deadline(task.urgency);
+    ++metrics_.delivered_on_time;
+    ++metrics_.on_time_by_urgency[static_cast<int>(task.urgency)];
+  } else {
+    ++metrics_.delivered_late;
+  }
+  rewards_[i] += reward;
+  ++metrics_.delivered;
+  metrics_.latency_steps_sum += t_ - task.created_step;
+  inventory_[clinic] += task.restock ? config_.restock_units : config_.units_per_delivery;
+  if (task.restock) restock_open_[clinic] = 0;
+  if (record_tasks_) task_log_[task.id].delivered_step = t_;
+  pay_service(uav, config_.service_wh, metrics_);
+  uav.task_id = -1;
+  remove_task(static_cast<int>(it - tasks_.begin()));
+  set_grounded_if_empty(uav);
+  return true;
+}
+
+}  // namespace uavmarl

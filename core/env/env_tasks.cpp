@@ -1,0 +1,127 @@
+// Step phases 4-6: deadlines (expiry, lateness, deaths), clinic inventories and their
+// restock tasks, and random arrivals (environment.md sections 3 and 4).
+#include "core/env/env.h"
+
+#include <algorithm>
+
+namespace uavmarl {
+
+int Env::create_task(int clinic, Urgency urgency, bool restock) {
+  Task task;
+  task.id = next_task_id_++;
+  task.source_depot = scenario_->source_depot(clinic);
+  task.target_clinic = clinic;
+  task.urgency = urgency;
+  task.created_step = t_;
+  task.deadline_step = t_ + config_.deadline(urgency);
+  task.restock = restock;
+  task.patient_alive = !restock;
+  tasks_.push_back(task);  // capacity max_active was reserved: no allocation
+  ++metrics_.tasks_created;
+  ++metrics_.created_by_urgency[static_cast<int>(urgency)];
+  if (restock) ++metrics_.restocks_created;
+  if (feasible_on_time(task)) ++metrics_.on_time_feasible;
+  if (record_tasks_) {
+    task_log_.push_back(TaskRecord{task.id, task.source_depot, clinic, urgency, restock,
+                                   task.created_step, task.deadline_step, -1, -1, -1});
+  }
+  return task.id;
+}
+
+void Env::remove_task(int index) {
+  // Erase keeps creation order, which the tie-breaks by id rely on.
+  tasks_.erase(tasks_.begin() + index);
+}
+
+bool Env::feasible_on_time(const Task& task) const {
+  const Cell source = scenario_->depot_cell(task.source_depot);
+  const int leg = manhattan(source, scenario_->clinic_cell(task.target_clinic));
+  const int budget = task.deadline_step - task.created_step;
+  for (const Uav& uav : uavs_) {
+    if (uav.grounded || uav.task_id >= 0) continue;
+    if (manhattan(uav.cell, source) + leg <= budget) return true;
+  }
+  return false;
+}
+
+void Env::penalise_violation(const Task& task, int holder) {
+  const RewardConfig& r = config_.reward;
+  double penalty = r.deadline_violation;
+  if (task.urgency == Urgency::kCritical) {
+    penalty += r.mortality;
+    if (task.patient_alive) ++metrics_.deaths;
+  }
+  if (holder >= 0) {
+    rewards_[holder] += penalty;
+  } else {  // nobody is to blame for a pending task: split over the fleet
+    const double share = penalty / fleet_size_;
+    for (double& reward : rewards_) reward += share;
+  }
+}
+
+void Env::check_deadlines() {
+  for (int index = 0; index < static_cast<int>(tasks_.size());) {
+    Task& task = tasks_[index];
+    if (t_ <= task.deadline_step) {
+      ++index;
+      continue;
+    }
+    if (task.holder < 0) {  // expires pending
+      ++metrics_.expired;
+      penalise_violation(task, -1);
+      if (task.restock) restock_open_[task.target_clinic] = 0;
+      remove_task(index);
+      continue;
+    }
+    if (!task.late) {  // goes late once, stays held
+      task.late = true;
+      penalise_violation(task, task.holder);
+      if (task.urgency == Urgency::kCritical) task.patient_alive = false;
+    }
+    ++index;
+  }
+}
+
+void Env::update_inventories() {
+  std::fill(waiting_patients_.begin(), waiting_patients_.end(), 0);
+  for (const Task& task : tasks_) {
+    if (task.patient_alive) ++waiting_patients_[task.target_clinic];
+  }
+  const int clinics = static_cast<int>(inventory_.size());
+  for (int c = 0; c < clinics; ++c) {
+    double& units = inventory_[c];
+    units = std::max(0.0, units - config_.consumption * (1.0 + waiting_patients_[c] / 10.0));
+    if (units >= config_.restock_threshold || restock_open_[c]) continue;
+    // A restock counts against max_active; when full it is raised on a later step.
+    if (static_cast<int>(tasks_.size()) >= config_.max_active) continue;
+    create_task(c, units == 0.0 ? Urgency::kUrgent : Urgency::kStandard, true);
+    restock_open_[c] = 1;
+  }
+}
+
+Urgency Env::draw_urgency() {
+  const double u = rng_.uniform();
+  const auto& p = config_.urgency_probability;
+  if (u < p[0]) return Urgency::kCritical;
+  if (u < p[0] + p[1]) return Urgency::kUrgent;
+  return Urgency::kStandard;
+}
+
+void Env::arrive() {
+  if (!rng_.bernoulli(config_.arrival_rate)) return;
+  if (static_cast<int>(tasks_.size()) >= config_.max_active) {
+    ++metrics_.tasks_dropped;
+    return;
+  }
+  const Urgency urgency = draw_urgency();
+  const int clinic = static_cast<int>(rng_.below(static_cast<uint32_t>(inventory_.size())));
+  create_task(clinic, urgency, false);
+}
+
+int Env::inject_task(int clinic, Urgency urgency, bool restock) {
+  if (static_cast<int>(tasks_.size()) >= config_.max_active) return -1;
+  if (restock) restock_open_[clinic] = 1;
+  return create_task(clinic, urgency, restock);
+}
+
+}  // namespace uavmarl

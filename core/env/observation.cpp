@@ -1,0 +1,157 @@
+// The observation of one UAV (environment.md section 7), written straight into the
+// caller's buffer: float32, coordinates divided by the grid size. Layout:
+//   own (5) | others 3 x (N-1) | k pending tasks 9 x k | held task (6) | nearest depot (2) |
+//   nearest clinic (2) | global (3)
+// What every UAV's observation shares (the pending tasks, the scales) is gathered once
+// per call into buffers sized at construction, so nothing here allocates.
+#include <algorithm>
+
+#include "core/env/env.h"
+
+namespace uavmarl {
+namespace {
+
+constexpr int kRankSortMax = 32;  // above this many others, sort instead of ranking
+
+void write_urgency(Urgency u, float* out) {
+  out[0] = u == Urgency::kCritical ? 1.0f : 0.0f;
+  out[1] = u == Urgency::kUrgent ? 1.0f : 0.0f;
+  out[2] = u == Urgency::kStandard ? 1.0f : 0.0f;
+}
+
+}  // namespace
+
+void Env::gather_observation_context() const {
+  ObservationContext& c = obs_context_;
+  c.inv_w = 1.0f / static_cast<float>(scenario_->width());
+  c.inv_h = 1.0f / static_cast<float>(scenario_->height());
+  c.inv_max_steps = 1.0f / static_cast<float>(config_.max_steps);
+  c.inv_standard = 1.0f / static_cast<float>(config_.deadline(Urgency::kStandard));
+  c.pending_count = 0;
+  for (int index = 0; index < static_cast<int>(tasks_.size()); ++index) {
+    const Task& task = tasks_[index];
+    if (task.holder >= 0) continue;
+    PendingView& view = c.pending[c.pending_count++];
+    view.source = scenario_->depot_cell(task.source_depot);
+    view.target = scenario_->clinic_cell(task.target_clinic);
+    view.urgency = task.urgency;
+    view.remaining = static_cast<float>(task.deadline_step - t_) * c.inv_standard;
+    // Ties after distance: urgency, deadline, then index (creation order, as the id).
+    view.tie_key = (static_cast<uint64_t>(task.urgency) << 40) |
+                   (static_cast<uint64_t>(task.deadline_step) << 16) |
+                   static_cast<uint64_t>(c.pending_count - 1);
+  }
+  const int active = static_cast<int>(tasks_.size());
+  c.active_fraction = static_cast<float>(active) / static_cast<float>(config_.max_active);
+  c.pending_fraction =
+      active > 0 ? static_cast<float>(c.pending_count) / static_cast<float>(active) : 0.0f;
+}
+
+void Env::write_observations(std::span<float> out) const {
+  gather_observation_context();
+  for (int i = 0; i < fleet_size_; ++i) write_observation_in_context(i, out.data() + i * obs_size_);
+}
+
+void Env::write_observation(int i, float* out) const {
+  gather_observation_context();
+  write_observation_in_context(i, out);
+}
+
+void Env::write_observation_in_context(int i, float* out) const {
+  const ObservationContext& c = obs_context_;
+  const Uav& self = uavs_[i];
+  const Cell at = self.cell;
+  auto put_offset = [&](Cell to, float* slot) {
+    slot[0] = static_cast<float>(to.x - at.x) * c.inv_w;
+    slot[1] = static_cast<float>(to.y - at.y) * c.inv_h;
+  };
+
+  // 1. Own state.
+  out[0] = static_cast<float>(at.x) * c.inv_w;
+  out[1] = static_cast<float>(at.y) * c.inv_h;
+  out[2] = static_cast<float>(self.payload) / static_cast<float>(config_.payload_max);
+  out[3] = self.task_id >= 0 ? 1.0f : 0.0f;
+  out[4] = static_cast<float>(self.battery_wh / config_.battery_wh);
+  out += 5;
+
+  // 2. Others, by last-known distance, then id. Each lands at its rank among the keys
+  // (unique: the id is in the low bits), counted without branches; a large fleet sorts,
+  // since counting is quadratic.
+  const Sighting* seen = &known_[i * fleet_size_];
+  uint64_t* keys = sort_keys_.data();
+  int others = 0;
+  for (int j = 0; j < fleet_size_; ++j) {
+    if (j == i) continue;
+    const int dx = seen[j].cell.x - at.x;
+    const int dy = seen[j].cell.y - at.y;
+    keys[others++] = (static_cast<uint64_t>(dx * dx + dy * dy) << 20) | static_cast<uint64_t>(j);
+  }
+  auto put_other = [&](uint64_t key, float* slot) {
+    const Sighting& s = seen[key & 0xFFFFF];
+    put_offset(s.cell, slot);
+    slot[2] = static_cast<float>(t_ - s.step) * c.inv_max_steps;
+  };
+  if (others <= kRankSortMax) {
+    // Padding to a multiple of 8 with keys that rank last lets the count vectorise.
+    const int padded = (others + 7) & ~7;
+    for (int k = others; k < padded; ++k) keys[k] = ~uint64_t{0};
+    for (int a = 0; a < others; ++a) {
+      const uint64_t key = keys[a];
+      int rank = 0;
+      for (int b = 0; b < padded; b += 8) {
+        for (int lane = 0; lane < 8; ++lane) rank += keys[b + lane] < key;
+      }
+      put_other(key, out + 3 * rank);
+    }
+  } else {
+    std::sort(keys, keys + others);
+    for (int k = 0; k < others; ++k) put_other(keys[k], out + 3 * k);
+  }
+  out += 3 * others;
+
+  // 3. The k nearest pending tasks: Manhattan to the source, then the tie key.
+  for (int p = 0; p < c.pending_count; ++p) {
+    const auto distance = static_cast<uint64_t>(manhattan(at, c.pending[p].source));
+    keys[p] = (distance << 44) | c.pending[p].tie_key;
+  }
+  const int shown = std::min(c.pending_count, config_.obs_pending_tasks);
+  if (shown == 1) {  // the default: one minimum, no sort
+    std::iter_swap(keys, std::min_element(keys, keys + c.pending_count));
+  } else {
+    std::sort(keys, keys + c.pending_count);
+  }
+  for (int k = 0; k < shown; ++k) {
+    const PendingView& task = c.pending[keys[k] & 0xFFFF];
+    out[0] = 1.0f;
+    put_offset(task.source, out + 1);
+    put_offset(task.target, out + 3);
+    write_urgency(task.urgency, out + 5);
+    out[8] = task.remaining;
+    out += 9;
+  }
+  const int missing = (config_.obs_pending_tasks - shown) * 9;
+  std::fill(out, out + missing, 0.0f);
+  out += missing;
+
+  // 4. Held task.
+  if (const Task* task = self.task_id >= 0 ? find_task(self.task_id) : nullptr) {
+    put_offset(scenario_->clinic_cell(task->target_clinic), out);
+    out[2] = static_cast<float>(task->deadline_step - t_) * c.inv_standard;  // < 0 when late
+    write_urgency(task->urgency, out + 3);
+  } else {
+    std::fill(out, out + 6, 0.0f);
+  }
+  out += 6;
+
+  // 5-6. Nearest depot and clinic.
+  put_offset(scenario_->depot_cell(scenario_->nearest_depot(at)), out);
+  put_offset(scenario_->clinic_cell(scenario_->nearest_clinic(at)), out + 2);
+  out += 4;
+
+  // 7. Global.
+  out[0] = c.active_fraction;
+  out[1] = c.pending_fraction;
+  out[2] = static_cast<float>(t_) * c.inv_max_steps;
+}
+
+}  // namespace uavmarl

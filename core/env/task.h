@@ -1,0 +1,39 @@
+// A delivery task (environment.md section 3): supplies from a source depot to a target
+// clinic, with an urgency class and a deadline. Patient tasks come from random arrivals;
+// restock tasks come from a clinic whose inventory ran low and have no patient.
+#pragma once
+
+#include <cstdint>
+
+#include "core/env/env_config.h"
+
+namespace uavmarl {
+
+struct Task {
+  int id = 0;  // sequential within an episode, creation order
+  int source_depot = 0;
+  int target_clinic = 0;
+  Urgency urgency = Urgency::kStandard;
+  int created_step = 0;
+  int deadline_step = 0;  // t_deadline = t_created + deadline(u)
+  int holder = -1;        // UAV index, -1 while pending
+  bool late = false;      // held past its deadline (penalised once)
+  bool restock = false;   // raised by a clinic, no patient
+  bool patient_alive = true;
+};
+
+// One row of the task table written with recorded trajectories (results.md).
+struct TaskRecord {
+  int id = 0;
+  int source_depot = 0;
+  int target_clinic = 0;
+  Urgency urgency = Urgency::kStandard;
+  bool restock = false;
+  int created_step = 0;
+  int deadline_step = 0;
+  int picked_up_step = -1;
+  int delivered_step = -1;
+  int holder = -1;
+};
+
+}  // namespace uavmarl

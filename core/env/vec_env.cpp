@@ -1,0 +1,60 @@
+#include "core/env/vec_env.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace uavmarl {
+
+VecEnv::VecEnv(const EnvConfig& config, std::shared_ptr<const Scenario> scenario, int num_envs,
+               uint64_t seed)
+    : fleet_size_(config.fleet_size), obs_size_(Env::observation_size(config)), seed_(seed) {
+  envs_.reserve(num_envs);
+  for (int k = 0; k < num_envs; ++k) envs_.emplace_back(config, scenario);
+  episodes_started_.assign(num_envs, 0);
+  const size_t agents = static_cast<size_t>(num_envs) * fleet_size_;
+  observations_.assign(agents * obs_size_, 0.0f);
+  final_observations_.assign(agents * obs_size_, 0.0f);
+  rewards_.assign(agents, 0.0f);
+  terminated_.assign(num_envs, 0);
+  truncated_.assign(num_envs, 0);
+  finished_.resize(num_envs);
+}
+
+void VecEnv::reset() {
+  for (int k = 0; k < num_envs(); ++k) {
+    episodes_started_[k] = 0;
+    envs_[k].reset(episode_seed(k, episodes_started_[k]++));
+    const size_t offset = static_cast<size_t>(k) * fleet_size_ * obs_size_;
+    envs_[k].write_observations(
+        {observations_.data() + offset, static_cast<size_t>(fleet_size_) * obs_size_});
+  }
+}
+
+void VecEnv::step(std::span<const int8_t> actions) {
+  // Small grains: an environment step is under a microsecond, but episodes end at
+  // different times and resets cost more, so let TBB balance.
+  tbb::parallel_for(tbb::blocked_range<int>(0, num_envs(), 4), [&](const auto& range) {
+    for (int k = range.begin(); k != range.end(); ++k) step_one(k, actions);
+  });
+}
+
+void VecEnv::step_one(int k, std::span<const int8_t> actions) {
+  Env& env = envs_[k];
+  const size_t agent0 = static_cast<size_t>(k) * fleet_size_;
+  const size_t block = static_cast<size_t>(fleet_size_) * obs_size_;
+  const StepResult result = env.step(actions.subspan(agent0, fleet_size_),
+                                     {rewards_.data() + agent0, static_cast<size_t>(fleet_size_)});
+  terminated_[k] = result.terminated;
+  truncated_[k] = result.truncated;
+  std::span<float> obs{observations_.data() + agent0 * obs_size_, block};
+  if (!result.done()) {
+    env.write_observations(obs);
+    return;
+  }
+  env.write_observations({final_observations_.data() + agent0 * obs_size_, block});
+  finished_[k] = env.metrics();
+  env.reset(episode_seed(k, episodes_started_[k]++));
+  env.write_observations(obs);
+}
+
+}  // namespace uavmarl

@@ -1,0 +1,62 @@
+// A batch of environments stepped together on the TBB pool, the way samplers and
+// evaluators use them: actions in, observations written straight into one preallocated
+// (envs x fleet) x observation_size row-major batch, finished episodes reset in place.
+// Environment k's e-th episode is seeded derive_seed(seed, k, e), so results are the
+// same whatever the thread count or the order in which TBB runs the environments.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/env/env.h"
+
+namespace uavmarl {
+
+class VecEnv {
+ public:
+  VecEnv(const EnvConfig& config, std::shared_ptr<const Scenario> scenario, int num_envs,
+         uint64_t seed);
+
+  int num_envs() const { return static_cast<int>(envs_.size()); }
+  int fleet_size() const { return fleet_size_; }
+  int observation_size() const { return obs_size_; }
+  int agents() const { return num_envs() * fleet_size_; }
+
+  // Starts every environment's first episode and writes its observations.
+  void reset();
+  // One step of every environment (actions: agents() values, environment-major).
+  // A finished environment keeps its last observation in final_observations() and
+  // starts its next episode, whose first observation lands in observations().
+  void step(std::span<const int8_t> actions);
+
+  std::span<float> observations() { return observations_; }
+  std::span<const float> observations() const { return observations_; }
+  std::span<const float> final_observations() const { return final_observations_; }
+  std::span<const float> rewards() const { return rewards_; }
+  // Per environment, for the step just taken.
+  std::span<const uint8_t> terminated() const { return terminated_; }
+  std::span<const uint8_t> truncated() const { return truncated_; }
+  // Metrics of the episode environment k finished in the last step (valid when done).
+  const EpisodeMetrics& finished_metrics(int k) const { return finished_[k]; }
+  const Env& env(int k) const { return envs_[k]; }
+  uint64_t episode_seed(int k, uint64_t episode) const { return derive_seed(seed_, k, episode); }
+
+ private:
+  void step_one(int k, std::span<const int8_t> actions);
+
+  int fleet_size_ = 0;
+  int obs_size_ = 0;
+  uint64_t seed_ = 0;
+  std::vector<Env> envs_;
+  std::vector<uint64_t> episodes_started_;
+  std::vector<float> observations_;
+  std::vector<float> final_observations_;
+  std::vector<float> rewards_;
+  std::vector<uint8_t> terminated_;
+  std::vector<uint8_t> truncated_;
+  std::vector<EpisodeMetrics> finished_;
+};
+
+}  // namespace uavmarl

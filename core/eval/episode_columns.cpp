@@ -1,0 +1,65 @@
+#include "core/eval/episode_columns.h"
+
+#include <array>
+
+namespace uavmarl {
+namespace {
+
+using M = const EpisodeMetrics&;
+constexpr int kCritical = static_cast<int>(Urgency::kCritical);
+constexpr int kUrgent = static_cast<int>(Urgency::kUrgent);
+constexpr int kStandard = static_cast<int>(Urgency::kStandard);
+
+const std::array kColumns = {
+    MetricColumn{"success", MetricKind::kFlag, [](M m, int) { return double(m.success); }},
+    MetricColumn{"terminated", MetricKind::kFlag, [](M m, int) { return double(m.terminated); }},
+    MetricColumn{"truncated", MetricKind::kFlag, [](M m, int) { return double(m.truncated); }},
+    MetricColumn{"steps", MetricKind::kCount, [](M m, int) { return double(m.steps); }},
+    MetricColumn{"mission_time_s", MetricKind::kReal, [](M m, int) { return m.mission_time_s; }},
+    MetricColumn{"tasks_created", MetricKind::kCount,
+                 [](M m, int) { return double(m.tasks_created); }},
+    MetricColumn{"tasks_dropped", MetricKind::kCount,
+                 [](M m, int) { return double(m.tasks_dropped); }},
+    MetricColumn{"restocks_created", MetricKind::kCount,
+                 [](M m, int) { return double(m.restocks_created); }},
+    MetricColumn{"delivered", MetricKind::kCount, [](M m, int) { return double(m.delivered); }},
+    MetricColumn{"delivered_on_time", MetricKind::kCount,
+                 [](M m, int) { return double(m.delivered_on_time); }},
+    MetricColumn{"delivered_late", MetricKind::kCount,
+                 [](M m, int) { return double(m.delivered_late); }},
+    MetricColumn{"expired", MetricKind::kCount, [](M m, int) { return double(m.expired); }},
+    MetricColumn{"active_at_end", MetricKind::kCount,
+                 [](M m, int) { return double(m.active_at_end); }},
+    MetricColumn{"deaths", MetricKind::kCount, [](M m, int) { return double(m.deaths); }},
+    MetricColumn{"on_time_feasible", MetricKind::kCount,
+                 [](M m, int) { return double(m.on_time_feasible); }},
+    MetricColumn{"created_critical", MetricKind::kCount,
+                 [](M m, int) { return double(m.created_by_urgency[kCritical]); }},
+    MetricColumn{"created_urgent", MetricKind::kCount,
+                 [](M m, int) { return double(m.created_by_urgency[kUrgent]); }},
+    MetricColumn{"created_standard", MetricKind::kCount,
+                 [](M m, int) { return double(m.created_by_urgency[kStandard]); }},
+    MetricColumn{"on_time_rate", MetricKind::kReal, [](M m, int) { return m.on_time_rate(); }},
+    MetricColumn{"on_time_rate_critical", MetricKind::kReal,
+                 [](M m, int) { return m.on_time_rate(Urgency::kCritical); }},
+    MetricColumn{"on_time_rate_urgent", MetricKind::kReal,
+                 [](M m, int) { return m.on_time_rate(Urgency::kUrgent); }},
+    MetricColumn{"on_time_rate_standard", MetricKind::kReal,
+                 [](M m, int) { return m.on_time_rate(Urgency::kStandard); }},
+    MetricColumn{"mean_latency_steps", MetricKind::kReal,
+                 [](M m, int) { return m.mean_latency_steps(); }},
+    MetricColumn{"episode_return", MetricKind::kReal, [](M m, int) { return m.episode_return; }},
+    MetricColumn{"return_per_uav", MetricKind::kReal,
+                 [](M m, int n) { return m.return_per_uav(n); }},
+    MetricColumn{"distance_km", MetricKind::kReal, [](M m, int) { return m.distance_km; }},
+    MetricColumn{"energy_wh", MetricKind::kReal, [](M m, int) { return m.energy_wh; }},
+    MetricColumn{"conflicts", MetricKind::kCount, [](M m, int) { return double(m.conflicts); }},
+    MetricColumn{"comm_contacts", MetricKind::kCount,
+                 [](M m, int) { return double(m.comm_contacts); }},
+};
+
+}  // namespace
+
+std::span<const MetricColumn> episode_metric_columns() { return kColumns; }
+
+}  // namespace uavmarl

@@ -1,0 +1,33 @@
+// An open dataset, for the callers that attach attributes to a table or an array after
+// writing it (units, descriptions) or inspect its shape.
+#pragma once
+
+#include <hdf5.h>
+
+#include <string_view>
+#include <vector>
+
+#include "core/io/handle.h"
+#include "core/io/location.h"
+
+namespace uavmarl::h5 {
+
+class Dataset {
+ public:
+  explicit Dataset(Handle handle) : handle_(std::move(handle)) {}
+  hid_t id() const { return handle_.get(); }
+
+  // The extent of each dimension; empty for a scalar dataset.
+  std::vector<hsize_t> dims() const;
+
+ private:
+  Handle handle_;
+};
+
+Dataset open_dataset(Location loc, std::string_view path);
+
+// Creates PATH under LOC, with any missing intermediate groups; throws if it exists.
+Dataset create_dataset(Location loc, std::string_view path, hid_t stored_type, hid_t space,
+                       hid_t creation_plist);
+
+}  // namespace uavmarl::h5

@@ -1,0 +1,117 @@
+#include "core/results/eval_writer.h"
+
+#include "core/eval/episode_columns.h"
+#include "core/eval/summary.h"
+#include "core/io/array.h"
+#include "core/io/attribute.h"
+#include "core/io/group.h"
+#include "core/io/table_io.h"
+
+namespace uavmarl {
+namespace {
+
+h5::Table episodes_table(const std::vector<EpisodeMetrics>& episodes, int fleet_size) {
+  h5::Table table;
+  auto& index = table.add_column<int32_t>("episode");
+  auto& seed = table.add_column<std::string>("seed");  // full 64 bits, as text
+  for (size_t e = 0; e < episodes.size(); ++e) {
+    index.push_back(static_cast<int32_t>(e));
+    seed.push_back(std::to_string(episodes[e].seed));
+  }
+  for (const MetricColumn& column : episode_metric_columns()) {
+    switch (column.kind) {
+      case MetricKind::kFlag: {
+        auto& values = table.add_column<bool>(column.name);
+        for (const auto& m : episodes) values.push_back(column.value(m, fleet_size) != 0.0);
+        break;
+      }
+      case MetricKind::kCount: {
+        auto& values = table.add_column<int64_t>(column.name);
+        for (const auto& m : episodes) {
+          values.push_back(static_cast<int64_t>(column.value(m, fleet_size)));
+        }
+        break;
+      }
+      case MetricKind::kReal: {
+        auto& values = table.add_column<double>(column.name);
+        for (const auto& m : episodes) values.push_back(column.value(m, fleet_size));
+        break;
+      }
+    }
+  }
+  return table;
+}
+
+void write_summary(h5::File& file, const EvaluationResult& result, const EvalDescription& what) {
+  const h5::Group summary = h5::create_group(file, "eval/summary");
+  h5::write_int_attr(summary, "episodes", static_cast<int64_t>(result.episodes.size()));
+  h5::write_string_attr(summary, "policy", what.policy);
+  h5::write_string_attr(summary, "checkpoint", what.checkpoint);
+  h5::write_int_attr(summary, "stochastic", what.stochastic ? 1 : 0);
+  h5::write_double_attr(summary, "wall_s", result.wall_s);
+  for (const MetricSummary& s : summarise_episodes(result.episodes, what.fleet_size)) {
+    h5::write_double_attr(summary, s.name + "_mean", s.mean);
+    h5::write_double_attr(summary, s.name + "_ci95_low", s.ci95_low);
+    h5::write_double_attr(summary, s.name + "_ci95_high", s.ci95_high);
+    h5::write_int_attr(summary, s.name + "_count", s.count);
+  }
+}
+
+h5::Table task_table(const std::vector<TaskRecord>& tasks) {
+  h5::Table table;
+  auto& id = table.add_column<int32_t>("id");
+  auto& source = table.add_column<int32_t>("source");
+  auto& target = table.add_column<int32_t>("target");
+  auto& urgency = table.add_column<int8_t>("urgency");
+  auto& restock = table.add_column<bool>("restock");
+  auto& created = table.add_column<int32_t>("created");
+  auto& deadline = table.add_column<int32_t>("deadline");
+  auto& picked_up = table.add_column<int32_t>("picked_up");
+  auto& delivered = table.add_column<int32_t>("delivered");
+  auto& holder = table.add_column<int32_t>("holder");
+  for (const TaskRecord& t : tasks) {
+    id.push_back(t.id);
+    source.push_back(t.source_depot);
+    target.push_back(t.target_clinic);
+    urgency.push_back(static_cast<int8_t>(t.urgency));
+    restock.push_back(t.restock);
+    created.push_back(t.created_step);
+    deadline.push_back(t.deadline_step);
+    picked_up.push_back(t.picked_up_step);
+    delivered.push_back(t.delivered_step);
+    holder.push_back(t.holder);
+  }
+  return table;
+}
+
+void write_trajectory(h5::File& file, const Trajectory& trajectory) {
+  const h5::Group group =
+      h5::create_group(file, "eval/trajectories/" + std::to_string(trajectory.episode));
+  const auto steps = static_cast<hsize_t>(trajectory.steps);
+  const auto fleet = static_cast<hsize_t>(trajectory.fleet_size);
+  h5::write_string_attr(group, "layout",
+                        "row t: state when actions[t] was chosen, rewards[t] its outcome; "
+                        "urgency 0 critical, 1 urgent, 2 standard; -1 means never");
+  h5::write_array<int16_t>(group, "positions", std::span<const int16_t>(trajectory.positions),
+                           {steps, fleet, 2});
+  h5::write_array<int8_t>(group, "actions", std::span<const int8_t>(trajectory.actions),
+                          {steps, fleet});
+  h5::write_array<float>(group, "rewards", std::span<const float>(trajectory.rewards),
+                         {steps, fleet});
+  h5::write_array<int8_t>(group, "payload", std::span<const int8_t>(trajectory.payload),
+                          {steps, fleet});
+  h5::write_table(group, "tasks", task_table(trajectory.tasks));
+}
+
+}  // namespace
+
+void write_eval(h5::File& file, const EvaluationResult& result, const EvalDescription& what) {
+  h5::write_table(file, "eval/episodes", episodes_table(result.episodes, what.fleet_size));
+  write_summary(file, result, what);
+  if (!result.trajectories.empty()) {
+    h5::create_group(file, "eval/trajectories");
+    for (const Trajectory& trajectory : result.trajectories) write_trajectory(file, trajectory);
+  }
+}
+
+}  // namespace uavmarl

@@ -1,0 +1,18 @@
+add_library(uavmarl_plugin_loader STATIC plugin_loader.cpp)
+target_link_libraries(uavmarl_plugin_loader PUBLIC uavmarl_core ${CMAKE_DL_LIBS})
+
+# uavmarl_add_plugin(NAME SOURCES...): a shared library in <build>/plugins that the
+# executable loads at start; only the entry point is exported.
+function(uavmarl_add_plugin name)
+  add_library(${name} MODULE ${ARGN})
+  target_link_libraries(${name} PRIVATE uavmarl_core)
+  set_target_properties(${name} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${UAVMARL_PLUGIN_OUTPUT_DIR}
+    PREFIX "lib"
+    CXX_VISIBILITY_PRESET hidden)
+  install(TARGETS ${name} LIBRARY DESTINATION lib/uavmarl/plugins)
+endfunction()
+
+uavmarl_add_plugin(uavmarl_random random/random_policy.cpp)
+uavmarl_add_plugin(uavmarl_greedy greedy/greedy_policy.cpp greedy/greedy_dispatch.cpp)
+add_custom_target(uavmarl_default_plugins DEPENDS uavmarl_random uavmarl_greedy)

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs what uavmarl needs to build, test and post-process on Debian 12, with apt-get.
+# Idempotent and silent when everything is already there.
+set -euo pipefail
+
+packages=(
+  g++ cmake ninja-build git pkg-config
+  libeigen3-dev libboost-dev libboost-program-options-dev
+  libhdf5-dev hdf5-tools libtbb-dev libgtest-dev
+  python3 python3-h5py python3-pandas python3-matplotlib
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "setup.sh: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+echo "setup.sh: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

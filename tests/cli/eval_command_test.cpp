@@ -1,0 +1,216 @@
+// `uavmarl eval` end to end: the file it writes (read back through the HDF5 API), the
+// table it prints, and every kind of bad input, each with exit code 2 and no file left.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/io/array.h"
+#include "core/io/attribute.h"
+#include "core/io/file.h"
+#include "core/io/group.h"
+#include "core/io/table_io.h"
+#include "tests/support/run_command.h"
+
+namespace uavmarl {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_uavmarl;
+using test::ScratchDir;
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool any_partial_file(const std::string& directory) {
+  for (const auto& entry : fs::recursive_directory_iterator(directory)) {
+    if (entry.path().string().ends_with(".partial")) return true;
+  }
+  return false;
+}
+
+TEST(EvalCommand, WritesTheResultLayoutAndPrintsTheTable) {
+  ScratchDir dir;
+  const auto r = run_uavmarl(
+      "eval --policy greedy --episodes 40 --fleet 4 --seed 3 --record 2 "
+      "--out run.h5 --quiet",
+      dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("success rate"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("on-time rate, critical"), std::string::npos);
+  EXPECT_NE(r.output.find("deaths per episode"), std::string::npos);
+  EXPECT_NE(r.output.find("results: run.h5"), std::string::npos);
+  EXPECT_FALSE(any_partial_file(dir.path()));
+
+  auto file = h5::File::open_read_only(dir.file("run.h5"));
+  for (const char* attr : {"uavmarl_version", "git_commit", "created_utc", "command_line", "config",
+                           "algorithm", "seed", "hostname"}) {
+    EXPECT_TRUE(h5::has_attr(file, attr)) << attr;
+  }
+  EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "greedy");
+  EXPECT_EQ(h5::read_string_attr(file, "seed"), "3");
+  const std::string config = h5::read_string_attr(file, "config");
+  EXPECT_NE(config.find("[fleet]"), std::string::npos) << config;
+  EXPECT_NE(config.find("size = 4"), std::string::npos) << config;
+
+  EXPECT_EQ(h5::table_rows(file, "scenario/depots"), 2u);
+  EXPECT_EQ(h5::table_rows(file, "scenario/clinics"), 6u);
+  const auto names = h5::read_column<std::string>(file, "scenario/depots", "name");
+  EXPECT_EQ(names[0], "UZ Brussel");
+
+  EXPECT_EQ(h5::table_rows(file, "eval/episodes"), 40u);
+  const auto fields = h5::table_fields(file, "eval/episodes");
+  for (const char* field :
+       {"episode", "seed", "success", "mission_time_s", "deaths", "on_time_rate_critical",
+        "episode_return", "return_per_uav", "distance_km", "energy_wh", "conflicts",
+        "comm_contacts", "on_time_feasible", "tasks_created", "expired", "active_at_end"}) {
+    EXPECT_NE(std::find(fields.begin(), fields.end(), field), fields.end()) << field;
+  }
+  // Counters balance in what was written, too.
+  const auto created = h5::read_column<int64_t>(file, "eval/episodes", "tasks_created");
+  const auto delivered = h5::read_column<int64_t>(file, "eval/episodes", "delivered");
+  const auto expired = h5::read_column<int64_t>(file, "eval/episodes", "expired");
+  const auto active = h5::read_column<int64_t>(file, "eval/episodes", "active_at_end");
+  for (size_t e = 0; e < created.size(); ++e) {
+    EXPECT_EQ(created[e], delivered[e] + expired[e] + active[e]) << "episode " << e;
+  }
+
+  const auto summary = h5::open_group(file, "eval/summary");
+  EXPECT_EQ(h5::read_int_attr(summary, "episodes"), 40);
+  EXPECT_EQ(h5::read_string_attr(summary, "policy"), "greedy");
+  const double mean = h5::read_double_attr(summary, "mission_time_s_mean");
+  EXPECT_LE(h5::read_double_attr(summary, "mission_time_s_ci95_low"), mean);
+  EXPECT_GE(h5::read_double_attr(summary, "mission_time_s_ci95_high"), mean);
+
+  EXPECT_EQ(h5::list_members(h5::open_group(file, "eval/trajectories")),
+            (std::vector<std::string>{"0", "1"}));
+  const auto steps = h5::read_column<int64_t>(file, "eval/episodes", "steps");
+  const auto positions =
+      h5::read_array<int16_t>(h5::open_group(file, "eval/trajectories/0"), "positions");
+  EXPECT_EQ(positions.dims, (std::vector<hsize_t>{static_cast<hsize_t>(steps[0]), 4, 2}));
+  const auto actions =
+      h5::read_array<int8_t>(h5::open_group(file, "eval/trajectories/0"), "actions");
+  EXPECT_EQ(actions.dims, (std::vector<hsize_t>{static_cast<hsize_t>(steps[0]), 4}));
+  EXPECT_EQ(h5::table_rows(file, "eval/trajectories/0/tasks"), static_cast<hsize_t>(created[0]));
+}
+
+TEST(EvalCommand, ResultsDoNotDependOnThreadCount) {
+  ScratchDir dir;
+  ASSERT_EQ(
+      run_uavmarl("eval --policy random --episodes 30 --threads 1 --out a.h5 --quiet", dir.path())
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      run_uavmarl("eval --policy random --episodes 30 --threads 2 --out b.h5 --quiet", dir.path())
+          .exit_code,
+      0);
+  auto a = h5::File::open_read_only(dir.file("a.h5"));
+  auto b = h5::File::open_read_only(dir.file("b.h5"));
+  for (const char* field : {"episode_return", "mission_time_s", "distance_km"}) {
+    EXPECT_EQ(h5::read_column<double>(a, "eval/episodes", field),
+              h5::read_column<double>(b, "eval/episodes", field))
+        << field;
+  }
+}
+
+TEST(EvalCommand, DefaultPathNamesPolicyFleetRateAndSeed) {
+  ScratchDir dir;
+  const auto r =
+      run_uavmarl("eval --policy random --episodes 3 --fleet 5 --arrival-rate 0.3 --seed 7 --quiet",
+                  dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir.file("results/default/random-n5-l0.3-s7.h5"))) << r.output;
+}
+
+TEST(EvalCommand, ExistingResultIsRefusedWithoutOverwriteAndKept) {
+  ScratchDir dir;
+  ASSERT_EQ(run_uavmarl("eval --episodes 5 --out r.h5 --quiet", dir.path()).exit_code, 0);
+  const std::string before = read_bytes(dir.file("r.h5"));
+  const auto refused = run_uavmarl("eval --episodes 6 --out r.h5 --quiet", dir.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.output.find("--overwrite"), std::string::npos) << refused.output;
+  EXPECT_EQ(read_bytes(dir.file("r.h5")), before);
+  ASSERT_EQ(run_uavmarl("eval --episodes 6 --out r.h5 --overwrite --quiet", dir.path()).exit_code,
+            0);
+  auto file = h5::File::open_read_only(dir.file("r.h5"));
+  EXPECT_EQ(h5::table_rows(file, "eval/episodes"), 6u);
+}
+
+struct BadInput {
+  const char* name;
+  std::string arguments;
+  std::string expected;  // part of the message
+};
+
+class EvalBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(EvalBadInput, ExitsTwoWithAMessageAndLeavesNoFile) {
+  ScratchDir dir;
+  dir.write("binary.csv", std::string("name,role\0\x01\x02", 12));
+  dir.write("malformed.csv", "name,role,lat,lon\nUZ Brussel,depot,50.88\n");
+  dir.write("outside.csv",
+            "name,role,lat,lon\nFar Away,depot,51.5,4.35\nB,depot,50.81611,4.40000\n"
+            "c1,clinic,50.83361,4.34583\nc2,clinic,50.88583,4.33306\nc3,clinic,50.85417,4.36056\n"
+            "c4,clinic,50.845607,4.317075\nc5,clinic,50.8252055,4.3787444\nc6,clinic,50.8050334,4."
+            "3686235\n");
+  dir.write("same_cell.csv",
+            "name,role,lat,lon\nFirst,depot,50.88722,4.30778\nTwin,depot,50.88723,4.30779\n"
+            "c1,clinic,50.83361,4.34583\nc2,clinic,50.88583,4.33306\nc3,clinic,50.85417,4.36056\n"
+            "c4,clinic,50.845607,4.317075\nc5,clinic,50.8252055,4.3787444\nc6,clinic,50.8050334,4."
+            "3686235\n");
+  dir.write("bad.ini", "[fleet]\nsize = 8\nthis line is wrong\n");
+  dir.write("blocker", "a regular file");
+  const auto r = run_uavmarl(GetParam().arguments + " --quiet", dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().expected), std::string::npos) << r.output;
+  for (const auto& entry : fs::recursive_directory_iterator(dir.path())) {
+    EXPECT_FALSE(entry.path().string().ends_with(".h5")) << entry.path();
+    EXPECT_FALSE(entry.path().string().ends_with(".partial")) << entry.path();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, EvalBadInput,
+    ::testing::Values(
+        BadInput{"UnknownPolicy", "eval --policy nope", "greedy, random"},
+        BadInput{"FleetZero", "eval --fleet 0", "fleet.size"},
+        BadInput{"FleetNegative", "eval --fleet -3", "fleet.size"},
+        BadInput{"RateAboveOne", "eval --arrival-rate 1.5", "tasks.arrival_rate"},
+        BadInput{"RateNegative", "eval --arrival-rate -0.1", "tasks.arrival_rate"},
+        BadInput{"NegativeEpisodes", "eval --episodes -5", "eval.episodes"},
+        BadInput{"NegativeRecord", "eval --record -1", "eval.record"},
+        BadInput{"UnknownOption", "eval --fleet-size 8", "--fleet-size"},
+        BadInput{"UnknownKey", "eval --fleet.sise 8", "fleet.size"},
+        BadInput{"MissingScenario", "eval --scenario missing.csv", "missing.csv"},
+        BadInput{"BinaryScenario", "eval --scenario binary.csv", "binary"},
+        BadInput{"MalformedScenario", "eval --scenario malformed.csv", "malformed.csv:2"},
+        BadInput{"FacilityOutsideGrid", "eval --scenario outside.csv", "Far Away"},
+        BadInput{"TwoFacilitiesOneCell", "eval --scenario same_cell.csv", "Twin"},
+        BadInput{"MalformedIni", "eval --config bad.ini", "bad.ini:3"},
+        BadInput{"MissingIni", "eval --config none.ini", "none.ini"},
+        BadInput{"UnwritableOutput", "eval --episodes 2 --out blocker/x.h5", "blocker"},
+        BadInput{"UnknownCommand", "evaluate", "unknown command 'evaluate'"},
+        BadInput{"MissingPlugin", "eval --plugin nowhere.so", "nowhere.so"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(EvalCommand, InterruptLeavesNoFileAndExits130) {
+  ScratchDir dir;
+  // Far more episodes than a second allows; SIGINT stops it at the next episode.
+  const std::string command = "cd '" + dir.path() + "' && timeout --preserve-status -s INT 1 '" +
+                              std::string(UAVMARL_BINARY) +
+                              "' eval --episodes 5000000 --fleet 16 --out big.h5 --quiet 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(fs::exists(dir.file("big.h5")));
+  EXPECT_FALSE(fs::exists(dir.file("big.h5.partial")));
+}
+
+}  // namespace
+}  // namespace uavmarl
