@@ -204,7 +204,7 @@ TEST(EvalCommand, InterruptLeavesNoFileAndExits130) {
   // Far more episodes than a second allows; SIGINT stops it at the next episode.
   const std::string command = "cd '" + dir.path() + "' && timeout --preserve-status -s INT 1 '" +
                               std::string(UAVMARL_BINARY) +
-                              "' eval --episodes 5000000 --fleet 16 --out big.h5 --quiet 2>&1";
+                              "' eval --episodes 200000 --fleet 16 --out big.h5 --quiet 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);

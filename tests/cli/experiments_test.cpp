@@ -1,0 +1,30 @@
+// Every INI file shipped under experiments/ must stay valid: each resolves and runs one
+// short evaluation, so a renamed key or a bad value in an experiment fails here first.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/support/run_command.h"
+
+namespace uavmarl {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ExperimentFiles, EveryShippedIniRuns) {
+  int checked = 0;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(std::string(UAVMARL_SOURCE_DIR) + "/experiments")) {
+    if (entry.path().extension() != ".ini") continue;
+    test::ScratchDir dir;
+    const auto r = test::run_uavmarl(
+        "eval --config '" + entry.path().string() + "' --episodes 2 --out x.h5 --quiet",
+        dir.path());
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
+}
+
+}  // namespace
+}  // namespace uavmarl
