@@ -31,6 +31,11 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
   stayed_.resize(fleet_size_);
   sort_keys_.resize(std::max(fleet_size_ + 8, config_.max_active));  // + rank padding
   obs_context_.pending.resize(config_.max_active);
+  rank_keys_.resize(std::max(fleet_size_ + 8, 32));  // padded blocks of 8, 16 or 32
+  ranks_.resize(std::max(fleet_size_ + 8, 32));
+  const int64_t w = scenario_->width(), h = scenario_->height();
+  rank_keys_fit_ =
+      fleet_size_ <= (1 << kRankIdBits) && (w * w + h * h) < (int64_t{1} << (32 - kRankIdBits));
   reset(0);
 }
 
@@ -116,13 +121,6 @@ StepResult Env::check_end() {
   }
   result.truncated = !result.terminated && t_ >= config_.max_steps;
   return result;
-}
-
-const Task* Env::find_task(int id) const {
-  for (const Task& task : tasks_) {
-    if (task.id == id) return &task;
-  }
-  return nullptr;
 }
 
 void Env::set_grounded_if_empty(Uav& uav) {

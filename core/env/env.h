@@ -19,6 +19,8 @@ namespace uavmarl {
 
 enum Action : int8_t { kStay = 0, kNorth = 1, kSouth = 2, kEast = 3, kWest = 4 };
 inline constexpr int kActionCount = 5;
+inline constexpr int kRankIdBits = 8;
+inline constexpr uint32_t kRankIdMask = (1u << kRankIdBits) - 1;
 
 struct Uav {
   Cell cell;
@@ -65,7 +67,12 @@ class Env {
   const std::vector<Uav>& uavs() const { return uavs_; }
   // Active tasks (pending or held), in creation order.
   std::span<const Task> active_tasks() const { return {tasks_.data(), tasks_.size()}; }
-  const Task* find_task(int id) const;
+  const Task* find_task(int id) const {
+    for (const Task& task : tasks_) {
+      if (task.id == id) return &task;
+    }
+    return nullptr;
+  }
   double inventory(int clinic) const { return inventory_[clinic]; }
   const Sighting& sighting(int observer, int other) const {
     return known_[observer * fleet_size_ + other];
@@ -151,6 +158,9 @@ class Env {
   std::vector<int> component_;               // relay: union-find parents
   std::vector<uint8_t> stayed_;              // this step: the UAV's effective action was stay
   mutable std::vector<uint64_t> sort_keys_;  // observation scratch
+  mutable std::vector<uint32_t> rank_keys_;  // others: squared distance << kRankIdBits | id
+  mutable std::vector<int32_t> ranks_;
+  bool rank_keys_fit_ = false;  // grid and fleet small enough for 32-bit rank keys
   mutable ObservationContext obs_context_;
   bool record_tasks_ = false;
   std::vector<TaskRecord> task_log_;

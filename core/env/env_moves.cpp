@@ -68,14 +68,14 @@ void Env::move_uavs(std::span<const int8_t> actions) {
     metrics_.energy_wh += config_.move_wh;
     metrics_.distance_km += config_.cell_m / 1000.0;
     rewards_[i] += r.move_cost;
-    if (distance_before >= 0 && distance_after < distance_before) {
-      rewards_[i] += r.distance_reduction * (distance_before - distance_after);
-      if (uav.task_id >= 0) rewards_[i] += r.progress;
-    }
-    if (scenario_->depot_at(next) >= 0 && scenario_->depot_at(before) < 0 &&
-        uav.payload <= half_payload) {
-      rewards_[i] += r.depot_visit;
-    }
+    // Branch-free: under a random policy whether a move gets closer is a coin toss, and
+    // a mispredicted branch here cost more than the arithmetic.
+    const int reduction = distance_before >= 0 ? std::max(0, distance_before - distance_after) : 0;
+    const bool progressed = reduction > 0 && uav.task_id >= 0;
+    const bool visits_depot = scenario_->depot_at(next) >= 0 && scenario_->depot_at(before) < 0 &&
+                              uav.payload <= half_payload;
+    rewards_[i] += r.distance_reduction * reduction + (progressed ? r.progress : 0.0) +
+                   (visits_depot ? r.depot_visit : 0.0);
     set_grounded_if_empty(uav);
   }
   // Conflicts: every cell holding two or more UAVs after the moves, once per step.

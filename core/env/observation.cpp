@@ -13,6 +13,18 @@ namespace {
 
 constexpr int kRankSortMax = 32;  // above this many others, sort instead of ranking
 
+// ranks[a] = how many of the first `count` keys are below keys[a]. A compile-time width
+// keeps the counters in vector registers (keys beyond `count` are padding).
+template <int kLanes>
+void rank_keys(const uint32_t* keys, int count, int32_t* ranks) {
+  int32_t lane_ranks[kLanes] = {};
+  for (int b = 0; b < count; ++b) {
+    const uint32_t key_b = keys[b];
+    for (int a = 0; a < kLanes; ++a) lane_ranks[a] += keys[a] > key_b ? 1 : 0;
+  }
+  std::copy(lane_ranks, lane_ranks + kLanes, ranks);
+}
+
 void write_urgency(Urgency u, float* out) {
   out[0] = u == Urgency::kCritical ? 1.0f : 0.0f;
   out[1] = u == Urgency::kUrgent ? 1.0f : 0.0f;
@@ -78,38 +90,50 @@ void Env::write_observation_in_context(int i, float* out) const {
   // (unique: the id is in the low bits), counted without branches; a large fleet sorts,
   // since counting is quadratic.
   const Sighting* seen = &known_[i * fleet_size_];
-  uint64_t* keys = sort_keys_.data();
-  int others = 0;
-  for (int j = 0; j < fleet_size_; ++j) {
-    if (j == i) continue;
-    const int dx = seen[j].cell.x - at.x;
-    const int dy = seen[j].cell.y - at.y;
-    keys[others++] = (static_cast<uint64_t>(dx * dx + dy * dy) << 20) | static_cast<uint64_t>(j);
-  }
-  auto put_other = [&](uint64_t key, float* slot) {
-    const Sighting& s = seen[key & 0xFFFFF];
-    put_offset(s.cell, slot);
-    slot[2] = static_cast<float>(t_ - s.step) * c.inv_max_steps;
+  auto put_other = [&](int j, float* slot) {
+    put_offset(seen[j].cell, slot);
+    slot[2] = static_cast<float>(t_ - seen[j].step) * c.inv_max_steps;
   };
-  if (others <= kRankSortMax) {
-    // Padding to a multiple of 8 with keys that rank last lets the count vectorise.
+  const int others = fleet_size_ - 1;
+  if (others <= kRankSortMax && rank_keys_fit_) {
+    // Keys (squared distance, then id) are unique; each UAV lands at its rank, counted
+    // branch-free over a padded block so the compiler vectorises it.
+    uint32_t* keys = rank_keys_.data();
+    int32_t* ranks = ranks_.data();
     const int padded = (others + 7) & ~7;
-    for (int k = others; k < padded; ++k) keys[k] = ~uint64_t{0};
-    for (int a = 0; a < others; ++a) {
-      const uint64_t key = keys[a];
-      int rank = 0;
-      for (int b = 0; b < padded; b += 8) {
-        for (int lane = 0; lane < 8; ++lane) rank += keys[b + lane] < key;
-      }
-      put_other(key, out + 3 * rank);
+    int k = 0;
+    for (int j = 0; j < fleet_size_; ++j) {
+      if (j == i) continue;
+      const int dx = seen[j].cell.x - at.x;
+      const int dy = seen[j].cell.y - at.y;
+      keys[k++] =
+          (static_cast<uint32_t>(dx * dx + dy * dy) << kRankIdBits) | static_cast<uint32_t>(j);
     }
+    for (; k < padded; ++k) keys[k] = ~uint32_t{0};
+    if (padded <= 8) {
+      rank_keys<8>(keys, others, ranks);
+    } else if (padded <= 16) {
+      rank_keys<16>(keys, others, ranks);
+    } else {
+      rank_keys<kRankSortMax>(keys, others, ranks);
+    }
+    for (int a = 0; a < others; ++a) put_other(keys[a] & kRankIdMask, out + 3 * ranks[a]);
   } else {
+    uint64_t* keys = sort_keys_.data();
+    int k = 0;
+    for (int j = 0; j < fleet_size_; ++j) {
+      if (j == i) continue;
+      const int64_t dx = seen[j].cell.x - at.x;
+      const int64_t dy = seen[j].cell.y - at.y;
+      keys[k++] = (static_cast<uint64_t>(dx * dx + dy * dy) << 20) | static_cast<uint64_t>(j);
+    }
     std::sort(keys, keys + others);
-    for (int k = 0; k < others; ++k) put_other(keys[k], out + 3 * k);
+    for (int a = 0; a < others; ++a) put_other(static_cast<int>(keys[a] & 0xFFFFF), out + 3 * a);
   }
   out += 3 * others;
 
   // 3. The k nearest pending tasks: Manhattan to the source, then the tie key.
+  uint64_t* keys = sort_keys_.data();
   for (int p = 0; p < c.pending_count; ++p) {
     const auto distance = static_cast<uint64_t>(manhattan(at, c.pending[p].source));
     keys[p] = (distance << 44) | c.pending[p].tie_key;
