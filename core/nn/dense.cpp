@@ -1,0 +1,98 @@
+#include "core/nn/dense.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/nn/gemm.h"
+#include "core/nn/init.h"
+
+namespace uavmarl::nn {
+namespace {
+
+void check_shape(const char* what, Index rows, Index cols, Index want_rows, Index want_cols) {
+  if (rows != want_rows || cols != want_cols) {
+    throw std::invalid_argument(std::string("dense ") + what + " is " + shape_text(rows, cols) +
+                                ", expected " + shape_text(want_rows, want_cols));
+  }
+}
+
+}  // namespace
+
+template <class S>
+Dense<S>::Dense(ParameterSet<S>& params, std::string_view name, Index input_size, Index output_size,
+                Activation activation, bool needs_input_grad)
+    : weight_(&params.add(std::string(name) + "/weight", output_size, input_size)),
+      bias_(&params.add(std::string(name) + "/bias", output_size, 1)),
+      activation_(activation),
+      needs_input_grad_(needs_input_grad),
+      output_(output_size),
+      pre_activation_grad_(activation == Activation::kIdentity ? 0 : output_size),
+      input_grad_(needs_input_grad ? input_size : 0) {}
+
+template <class S>
+void Dense<S>::resize_batch(Index batch) {
+  output_.resize(batch);
+  pre_activation_grad_.resize(batch);
+  input_grad_.resize(needs_input_grad_ ? batch : 0);
+}
+
+template <class S>
+ConstStridedMap<S> Dense<S>::input() const {
+  return ConstStridedMap<S>(input_data_, input_size(), output_.cols(),
+                            Eigen::OuterStride<>(input_stride_));
+}
+
+template <class S>
+ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input) {
+  if (input.rows() != input_size()) {
+    check_shape("input", input.rows(), input.cols(), input_size(), input.cols());
+  }
+  resize_batch(input.cols());
+  input_data_ = input.data();
+  input_stride_ = input.outerStride();
+  MatrixMap<S> y = output_.view();
+  y.colwise() = bias_->value.col(0);  // the product accumulates onto the bias
+  add_product<S>(weight_->value, Op::kPlain, input, Op::kPlain, y);
+  activate<S>(activation_, y);
+  return output();
+}
+
+template <class S>
+void Dense<S>::backward(const ConstMatrixRef<S>& output_grad) {
+  check_shape("output gradient", output_grad.rows(), output_grad.cols(), output_size(),
+              output_.cols());
+  if (activation_ == Activation::kIdentity) {
+    accumulate_grads(output_grad);
+    return;
+  }
+  MatrixMap<S> grad_z = pre_activation_grad_.view();
+  activation_backward<S>(activation_, output_.view(), output_grad, grad_z);
+  accumulate_grads(grad_z);
+}
+
+template <class S>
+void Dense<S>::accumulate_grads(const ConstMatrixRef<S>& grad_z) {
+  add_product<S>(grad_z, Op::kPlain, input(), Op::kTransposed, weight_->grad);
+  bias_->grad.noalias() += grad_z.rowwise().sum();
+  if (!needs_input_grad_) return;
+  MatrixMap<S> grad_x = input_grad_.view();
+  grad_x.setZero();
+  add_product<S>(weight_->value, Op::kTransposed, grad_z, Op::kPlain, grad_x);
+}
+
+template <class S>
+void Dense<S>::init_normc(Rng& rng, S std) {
+  normc_init<S>(rng, std, weight_->value);
+  bias_->value.setZero();
+}
+
+template <class S>
+void Dense<S>::init_xavier_uniform(Rng& rng) {
+  xavier_uniform_init<S>(rng, weight_->value);
+  bias_->value.setZero();
+}
+
+template class Dense<float>;
+template class Dense<double>;
+
+}  // namespace uavmarl::nn

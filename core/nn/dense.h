@@ -1,0 +1,86 @@
+// A fully connected layer y = act(W x + b) on a batch of columns: RLlib's SlimFC (torch
+// nn.Linear followed by the activation). W is out x in (torch's [out, in] layout, so a
+// checkpoint row is one output unit), b has out entries.
+//
+// forward() keeps a view of its input for backward(): the input must stay alive and
+// unchanged until then (it is the previous layer's output, or the caller's observation
+// batch). backward() ADDS dL/dW and dL/db into the parameters' gradients (call
+// ParameterSet::zero_grad() first, as torch's optimizer.zero_grad()) and, only when the
+// layer was built with needs_input_grad, computes dL/dx: the first layer of a network
+// skips that product.
+//
+// The output buffer starts as the broadcast bias, the product W x accumulates onto it
+// (add_product, gemm.h: no allocation per call) and the activation is applied in place.
+// Buffers are BatchMatrix: the first batch of a size allocates, every later one reuses.
+#pragma once
+
+#include <string_view>
+
+#include "core/env/rng.h"
+#include "core/nn/activation.h"
+#include "core/nn/parameter_set.h"
+#include "core/nn/tensor.h"
+
+namespace uavmarl::nn {
+
+template <class S>
+class Dense {
+ public:
+  // Registers NAME/weight (out x in) and NAME/bias (out x 1) in PARAMS, both zero.
+  Dense(ParameterSet<S>& params, std::string_view name, Index input_size, Index output_size,
+        Activation activation, bool needs_input_grad);
+  Dense(Dense&&) noexcept = default;
+  Dense& operator=(Dense&&) noexcept = default;
+
+  // Another layer over the same parameters with buffers of its own (one per thread that
+  // acts, or an acting copy beside the training one). Gradients accumulate into the same
+  // tensors.
+  Dense share_parameters() const { return Dense(*this); }
+
+  Index input_size() const { return weight_->value.cols(); }
+  Index output_size() const { return weight_->value.rows(); }
+  Activation activation() const { return activation_; }
+  bool needs_input_grad() const { return needs_input_grad_; }
+
+  // Sizes the buffers for BATCH columns; forward() does this itself.
+  void resize_batch(Index batch);
+
+  // act(W x + b) for the columns of INPUT (input_size x batch).
+  ConstMatrixMap<S> forward(const ConstMatrixRef<S>& input);
+  // OUTPUT_GRAD is dL/dy (output_size x batch) for the last forward().
+  void backward(const ConstMatrixRef<S>& output_grad);
+
+  ConstMatrixMap<S> output() const { return output_.view(); }
+  // dL/dx of the last backward(); empty unless needs_input_grad.
+  ConstMatrixMap<S> input_grad() const { return input_grad_.view(); }
+
+  // normc(STD) weights (init.h), zero bias: RLlib's SlimFC with normc_initializer.
+  void init_normc(Rng& rng, S std);
+  // xavier_uniform weights, zero bias: RLlib's LSTM-wrapper heads.
+  void init_xavier_uniform(Rng& rng);
+
+  Parameter<S>& weight() { return *weight_; }
+  Parameter<S>& bias() { return *bias_; }
+  const Parameter<S>& weight() const { return *weight_; }
+  const Parameter<S>& bias() const { return *bias_; }
+
+ private:
+  Dense(const Dense&) = default;
+  ConstStridedMap<S> input() const;
+  void accumulate_grads(const ConstMatrixRef<S>& pre_activation_grad);
+
+  Parameter<S>* weight_;
+  Parameter<S>* bias_;
+  Activation activation_;
+  bool needs_input_grad_;
+  const S* input_data_ = nullptr;
+  Index input_stride_ = 0;
+  BatchMatrix<S> output_;
+  BatchMatrix<S> pre_activation_grad_;
+  BatchMatrix<S> input_grad_;
+};
+
+extern template class Dense<float>;
+extern template class Dense<double>;
+
+}  // namespace uavmarl::nn

@@ -1,0 +1,198 @@
+#include "core/nn/gemm.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace uavmarl::nn {
+namespace {
+
+#if EIGEN_VERSION_AT_LEAST(3, 4, 0)
+// Eigen's level-3 blocking interface over buffers that outlive the call.
+template <class S>
+class ReusedBlocking : public Eigen::internal::level3_blocking<S, S> {
+ public:
+  void prepare(Index m, Index n, Index k) {
+    Index kc = k;
+    Index mc = m;
+    Index nc = n;
+    Eigen::internal::computeProductBlockingSizes<S, S, 1, Index>(kc, mc, nc, Index(1));
+    this->m_kc = kc;
+    this->m_mc = mc;
+    this->m_nc = nc;
+    if (block_a_.size() < kc * mc) block_a_.resize(kc * mc);
+    if (block_b_.size() < kc * nc) block_b_.resize(kc * nc);
+    this->m_blockA = block_a_.data();
+    this->m_blockB = block_b_.data();
+  }
+
+ private:
+  Vector<S> block_a_;  // Eigen-aligned storage
+  Vector<S> block_b_;
+};
+
+// One set of packing buffers per thread and scalar type, shared by every product.
+template <class S>
+ReusedBlocking<S>& thread_blocking() {
+  thread_local ReusedBlocking<S> blocking;
+  return blocking;
+}
+
+template <class S, int LhsOrder, int RhsOrder>
+void run_gemm(const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, MatrixRef<S> c, Index k) {
+  ReusedBlocking<S>& blocking = thread_blocking<S>();
+  blocking.prepare(c.rows(), c.cols(), k);
+  Eigen::internal::general_matrix_matrix_product<Index, S, LhsOrder, false, S, RhsOrder, false,
+                                                 Eigen::ColMajor, 1>::run(c.rows(), c.cols(), k,
+                                                                          a.data(), a.outerStride(),
+                                                                          b.data(), b.outerStride(),
+                                                                          c.data(), 1,
+                                                                          c.outerStride(), S(1),
+                                                                          blocking, nullptr);
+}
+#endif
+
+// Few columns (acting: one per agent): packing the weights, as GEMM does, would cost as
+// much as the product. This kernel streams A once and keeps a block of C in registers:
+// kPackets vectors of rows by kCols columns of accumulators.
+#ifdef EIGEN_VECTORIZE_AVX512
+constexpr int kPackets = 3;  // 24 accumulators of 32 registers
+constexpr int kCols = 8;
+#else
+constexpr int kPackets = 2;  // 8 accumulators of 16 registers
+constexpr int kCols = 4;
+#endif
+constexpr Index kSmallBatch = 16;
+
+template <class S, int Cols>
+void small_batch_block(const S* a, Index lda, Index k, const S* b, Index ldb, S* c, Index ldc) {
+  using Packet = typename Eigen::internal::packet_traits<S>::type;
+  constexpr int kLanes = Eigen::internal::packet_traits<S>::size;
+  Packet acc[Cols][kPackets];
+  for (int j = 0; j < Cols; ++j) {
+    for (int p = 0; p < kPackets; ++p) {
+      acc[j][p] = Eigen::internal::ploadu<Packet>(c + j * ldc + p * kLanes);
+    }
+  }
+  for (Index kk = 0; kk < k; ++kk) {
+    Packet column[kPackets];
+    for (int p = 0; p < kPackets; ++p) {
+      column[p] = Eigen::internal::ploadu<Packet>(a + kk * lda + p * kLanes);
+    }
+    for (int j = 0; j < Cols; ++j) {
+      const Packet scale = Eigen::internal::pset1<Packet>(b[j * ldb + kk]);
+      for (int p = 0; p < kPackets; ++p) {
+        acc[j][p] = Eigen::internal::pmadd(column[p], scale, acc[j][p]);
+      }
+    }
+  }
+  for (int j = 0; j < Cols; ++j) {
+    for (int p = 0; p < kPackets; ++p) {
+      Eigen::internal::pstoreu(c + j * ldc + p * kLanes, acc[j][p]);
+    }
+  }
+}
+
+// C += A B for the first ROWS rows (a multiple of the block height) and COLS columns.
+template <class S, int Cols>
+void small_batch_columns(const ConstMatrixRef<S>& a, const S* b, Index ldb, S* c, Index ldc,
+                         Index rows) {
+  constexpr Index kBlockRows = kPackets * Eigen::internal::packet_traits<S>::size;
+  for (Index r = 0; r < rows; r += kBlockRows) {
+    small_batch_block<S, Cols>(a.data() + r, a.outerStride(), a.cols(), b, ldb, c + r, ldc);
+  }
+}
+
+template <class S, int Cols = kCols>
+void small_batch_tail(int cols, const ConstMatrixRef<S>& a, const S* b, Index ldb, S* c, Index ldc,
+                      Index rows) {
+  if constexpr (Cols > 0) {
+    if (cols == Cols) {
+      small_batch_columns<S, Cols>(a, b, ldb, c, ldc, rows);
+    } else {
+      small_batch_tail<S, Cols - 1>(cols, a, b, ldb, c, ldc, rows);
+    }
+  }
+}
+
+// C += A B with A plain and C of at most kSmallBatch columns, for the leading rows that fill
+// whole blocks; returns how many rows that was.
+template <class S>
+Index small_batch_rows(const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, MatrixRef<S> c) {
+  constexpr Index kBlockRows = kPackets * Eigen::internal::packet_traits<S>::size;
+  const Index rows = c.rows() / kBlockRows * kBlockRows;
+  if (rows == 0) return 0;
+  Index col = 0;
+  for (; col + kCols <= c.cols(); col += kCols) {
+    small_batch_columns<S, kCols>(a, b.data() + col * b.outerStride(), b.outerStride(),
+                                  c.data() + col * c.outerStride(), c.outerStride(), rows);
+  }
+  if (col < c.cols()) {
+    small_batch_tail<S>(static_cast<int>(c.cols() - col), a, b.data() + col * b.outerStride(),
+                        b.outerStride(), c.data() + col * c.outerStride(), c.outerStride(), rows);
+  }
+  return rows;
+}
+
+// The same product through Eigen's expression templates (GEMV for vectors).
+template <class S>
+void eigen_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
+                   MatrixRef<S> c) {
+  const bool ta = op_a == Op::kTransposed;
+  const bool tb = op_b == Op::kTransposed;
+  if (!ta && !tb) c.noalias() += a * b;
+  if (!ta && tb) c.noalias() += a * b.transpose();
+  if (ta && !tb) c.noalias() += a.transpose() * b;
+  if (ta && tb) c.noalias() += a.transpose() * b.transpose();
+}
+
+template <class S>
+void general_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
+                     MatrixRef<S> c, Index k) {
+#if EIGEN_VERSION_AT_LEAST(3, 4, 0)
+  if (c.rows() > 1 && c.cols() > 1) {
+    const bool ta = op_a == Op::kTransposed;
+    const bool tb = op_b == Op::kTransposed;
+    constexpr int kCol = Eigen::ColMajor;
+    constexpr int kRow = Eigen::RowMajor;
+    if (!ta && !tb) run_gemm<S, kCol, kCol>(a, b, c, k);
+    if (!ta && tb) run_gemm<S, kCol, kRow>(a, b, c, k);
+    if (ta && !tb) run_gemm<S, kRow, kCol>(a, b, c, k);
+    if (ta && tb) run_gemm<S, kRow, kRow>(a, b, c, k);
+    return;
+  }
+#endif
+  eigen_product<S>(a, op_a, b, op_b, c);
+}
+
+}  // namespace
+
+template <class S>
+void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
+                 MatrixRef<S> c) {
+  const bool ta = op_a == Op::kTransposed;
+  const bool tb = op_b == Op::kTransposed;
+  const Index m = ta ? a.cols() : a.rows();
+  const Index k = ta ? a.rows() : a.cols();
+  const Index kb = tb ? b.cols() : b.rows();
+  const Index n = tb ? b.rows() : b.cols();
+  if (k != kb || c.rows() != m || c.cols() != n) {
+    throw std::invalid_argument("product of " + shape_text(m, k) + " and " + shape_text(kb, n) +
+                                " into " + shape_text(c.rows(), c.cols()));
+  }
+  if (m == 0 || n == 0 || k == 0) return;
+  if (ta || tb || n > kSmallBatch) {
+    general_product<S>(a, op_a, b, op_b, c, k);
+    return;
+  }
+  const Index done = small_batch_rows<S>(a, b, c);
+  if (done < m) {
+    general_product<S>(a.bottomRows(m - done), op_a, b, op_b, c.bottomRows(m - done), k);
+  }
+}
+
+template void add_product<float>(const ConstMatrixRef<float>&, Op, const ConstMatrixRef<float>&, Op,
+                                 MatrixRef<float>);
+template void add_product<double>(const ConstMatrixRef<double>&, Op, const ConstMatrixRef<double>&,
+                                  Op, MatrixRef<double>);
+
+}  // namespace uavmarl::nn
