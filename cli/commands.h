@@ -9,6 +9,7 @@ namespace uavmarl::cli {
 
 using Args = std::vector<std::string>;
 
+int run_train(const Args& args);
 int run_eval(const Args& args);
 int run_list(const Args& args);
 int run_scenario(const Args& args);

@@ -18,6 +18,7 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
+    {"train", run_train, "train a learning algorithm; curve, checkpoint and evaluation to HDF5"},
     {"eval", run_eval, "evaluate a heuristic policy for E episodes; results to HDF5"},
     {"bench", run_bench, "measure simulator throughput (bench env)"},
     {"list", run_list, "list the registered policies, algorithms and plug-ins"},

@@ -17,6 +17,8 @@
 #include "core/results/eval_writer.h"
 #include "core/results/run_metadata.h"
 #include "core/results/scenario_writer.h"
+#include "core/train/checkpoint_policy.h"
+#include "core/train/train_keys.h"
 
 namespace uavmarl::cli {
 namespace {
@@ -24,12 +26,18 @@ namespace {
 const CommandOptions kEvalOptions{
     .switches = {{"overwrite",
                   "replace an existing result file (only once the new one is complete)"}},
-    .values = {}};
+    .values = {{"checkpoint", "FILE",
+                "evaluate the policy trained into FILE (a result of uavmarl train)"}}};
 
-config::Schema eval_schema() {
+// The training keys too: a checkpoint's stored configuration names them all.
+config::Schema eval_schema(const Registry& registry) {
   config::Schema schema;
   config::declare_run_keys(schema);
+  declare_train_keys(schema);
   declare_env_keys(schema);
+  for (const AlgorithmEntry* entry : registry.algorithms()) {
+    if (entry->declare_keys) entry->declare_keys(schema);
+  }
   return schema;
 }
 
@@ -37,7 +45,7 @@ config::Schema eval_schema() {
 
 int run_eval(const Args& args) {
   Registry& registry = registry_for(args);
-  const config::Schema schema = eval_schema();
+  const config::Schema schema = eval_schema(registry);
   const ParsedCommandLine parsed = parse_command_line(schema, "eval", args, kEvalOptions);
   if (parsed.help) {
     std::fputs(help_text(schema, "eval", {}, kEvalOptions).c_str(), stdout);
@@ -46,9 +54,23 @@ int run_eval(const Args& args) {
   const EnvConfig env = env_config_from(parsed.config);
   const config::RunSettings run = config::run_settings_from(parsed.config);
   const config::EvalSettings settings = config::eval_settings_from(parsed.config);
-  const PolicyEntry& policy = registry.policy(settings.policy);
   const auto scenario = Scenario::load(env);
-  const std::string out_path = config::output_path(parsed.config, policy.name);
+  const std::optional<std::string> checkpoint = parsed.value("checkpoint");
+  LoadedCheckpoint trained;
+  std::string policy_name;
+  PolicyFactory make_policy;
+  if (checkpoint) {
+    trained = load_checkpoint(*checkpoint, registry, schema, env, scenario);
+    policy_name = trained.algorithm;
+    make_policy = [&](const PolicyContext& c) {
+      return trained.trained->make_policy(c.stochastic);
+    };
+  } else {
+    const PolicyEntry& policy = registry.policy(settings.policy);
+    policy_name = policy.name;
+    make_policy = policy.make;
+  }
+  const std::string out_path = config::output_path(parsed.config, policy_name);
   // Claim the output first: a refused or unwritable path fails before any work.
   h5::AtomicOutputFile out(out_path, parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace
                                                                     : h5::ExistingFile::kRefuse);
@@ -61,13 +83,13 @@ int run_eval(const Args& args) {
   options.stochastic = settings.stochastic;
   options.stop = interrupt.flag();
   options.on_progress = [&](int done, int total) {
-    progress.report("eval " + policy.name + ": " + std::to_string(done) + "/" +
+    progress.report("eval " + policy_name + ": " + std::to_string(done) + "/" +
                         std::to_string(total) + " episodes",
                     false);
   };
   const int threads = resolve_thread_count(run.threads);
   const EvaluationResult result =
-      run_with_threads(threads, [&] { return evaluate(env, scenario, policy.make, options); });
+      run_with_threads(threads, [&] { return evaluate(env, scenario, make_policy, options); });
   progress.finish();
   if (result.interrupted) {
     std::fprintf(stderr, "uavmarl: interrupted after %zu of %d episodes; no result written\n",
@@ -75,14 +97,15 @@ int run_eval(const Args& args) {
     return kExitInterrupted;
   }
 
-  write_run_metadata(out.file(), {parsed.command_line, parsed.config.to_ini(), policy.name,
+  write_run_metadata(out.file(), {parsed.command_line, parsed.config.to_ini(), policy_name,
                                   static_cast<uint64_t>(run.seed), threads});
   write_scenario(out.file(), *scenario);
-  write_eval(out.file(), result, {policy.name, "", settings.stochastic, env.fleet_size});
+  write_eval(out.file(), result,
+             {policy_name, checkpoint.value_or(""), settings.stochastic, env.fleet_size});
   out.commit();
 
   std::printf("%s: %d episodes, N = %d UAVs, arrival rate %g, seed %d, %s (%.2f s on %d threads)\n",
-              policy.name.c_str(), options.episodes, env.fleet_size, env.arrival_rate, run.seed,
+              policy_name.c_str(), options.episodes, env.fleet_size, env.arrival_rate, run.seed,
               scenario->origin().c_str(), result.wall_s, threads);
   std::fputs(format_eval_table(summarise_episodes(result.episodes, env.fleet_size)).c_str(),
              stdout);

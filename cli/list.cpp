@@ -16,6 +16,11 @@ int run_list(const Args& args) {
     std::fputs(help_text(schema, "list").c_str(), stdout);
     return kExitOk;
   }
+  std::printf("algorithms:\n");
+  for (const AlgorithmEntry* entry : registry.algorithms()) {
+    std::printf("  %-12s %s  [%s]\n", entry->name.c_str(), entry->description.c_str(),
+                entry->origin.c_str());
+  }
   std::printf("policies:\n");
   for (const PolicyEntry* entry : registry.policies()) {
     std::printf("  %-12s %s  [%s]\n", entry->name.c_str(), entry->description.c_str(),

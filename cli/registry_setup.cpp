@@ -1,5 +1,6 @@
 #include "cli/registry_setup.h"
 
+#include "algorithms/register_builtin.h"
 #include "cli/options.h"
 #include "plugins/plugin_loader.h"
 
@@ -10,6 +11,7 @@ Registry& registry_for(const Args& args) {
   static bool loaded = false;
   if (!loaded) {
     loaded = true;
+    register_builtin_algorithms(registry);
     load_plugins_from(registry, default_plugin_directory());
     for (const std::string& path : plugin_paths(args)) load_plugin(registry, path);
   }

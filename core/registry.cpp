@@ -3,38 +3,73 @@
 #include "core/error.h"
 
 namespace uavmarl {
+namespace {
 
-void Registry::add_policy(PolicyEntry entry) {
-  if (entry.name.empty()) throw UsageError(current_origin_ + ": registers a policy with no name");
-  const auto existing = policies_.find(entry.name);
-  if (existing != policies_.end()) {
-    throw UsageError("policy '" + entry.name + "' from " + current_origin_ +
+// Both tables behave alike: reject empty and duplicate names, answer an unknown name with
+// the valid ones.
+template <class Entry>
+void add_entry(std::map<std::string, Entry>& table, Entry entry, const std::string& origin,
+               const char* kind) {
+  if (entry.name.empty()) throw UsageError(origin + ": registers " + kind + " with no name");
+  const auto existing = table.find(entry.name);
+  if (existing != table.end()) {
+    throw UsageError(std::string(kind) + " '" + entry.name + "' from " + origin +
                      " is already registered by " + existing->second.origin);
   }
-  entry.origin = current_origin_;
+  entry.origin = origin;
   const std::string name = entry.name;
-  policies_.emplace(name, std::move(entry));
+  table.emplace(name, std::move(entry));
 }
 
-const PolicyEntry& Registry::policy(const std::string& name) const {
-  const auto it = policies_.find(name);
-  if (it == policies_.end()) {
-    throw UsageError("unknown policy '" + name + "'; available policies are: " +
-                     (policies_.empty() ? std::string("(none registered)") : policy_names()));
+template <class Entry>
+std::string names_of(const std::map<std::string, Entry>& table) {
+  std::string names;
+  for (const auto& [name, entry] : table) names += (names.empty() ? "" : ", ") + name;
+  return names.empty() ? "(none registered)" : names;
+}
+
+template <class Entry>
+const Entry& find_entry(const std::map<std::string, Entry>& table, const std::string& name,
+                        const char* kind, const char* plural) {
+  const auto it = table.find(name);
+  if (it == table.end()) {
+    throw UsageError(std::string("unknown ") + kind + " '" + name + "'; available " + plural +
+                     " are: " + names_of(table));
   }
   return it->second;
 }
 
-std::vector<const PolicyEntry*> Registry::policies() const {
-  std::vector<const PolicyEntry*> entries;
-  for (const auto& [name, entry] : policies_) entries.push_back(&entry);
+template <class Entry>
+std::vector<const Entry*> entries_of(const std::map<std::string, Entry>& table) {
+  std::vector<const Entry*> entries;
+  for (const auto& [name, entry] : table) entries.push_back(&entry);
   return entries;
 }
 
-std::string Registry::policy_names() const {
-  std::string names;
-  for (const auto& [name, entry] : policies_) names += (names.empty() ? "" : ", ") + name;
-  return names;
+}  // namespace
+
+void Registry::add_algorithm(AlgorithmEntry entry) {
+  add_entry(algorithms_, std::move(entry), current_origin_, "algorithm");
 }
+
+const AlgorithmEntry& Registry::algorithm(const std::string& name) const {
+  return find_entry(algorithms_, name, "algorithm", "algorithms");
+}
+
+std::vector<const AlgorithmEntry*> Registry::algorithms() const { return entries_of(algorithms_); }
+
+std::string Registry::algorithm_names() const { return names_of(algorithms_); }
+
+void Registry::add_policy(PolicyEntry entry) {
+  add_entry(policies_, std::move(entry), current_origin_, "policy");
+}
+
+const PolicyEntry& Registry::policy(const std::string& name) const {
+  return find_entry(policies_, name, "policy", "policies");
+}
+
+std::vector<const PolicyEntry*> Registry::policies() const { return entries_of(policies_); }
+
+std::string Registry::policy_names() const { return names_of(policies_); }
 
 }  // namespace uavmarl

@@ -1,4 +1,4 @@
-// Named registry of policies (and, with the learning algorithms, of algorithms).
+// Named registry of algorithms and policies.
 // Built-ins register explicitly from one function; shared-library plug-ins register
 // through their entry point (plugins/plugin_api.h). A duplicate name is rejected, and an
 // unknown name is answered with the valid ones.
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/algorithm.h"
 #include "core/policy.h"
 
 namespace uavmarl {
@@ -29,6 +30,14 @@ class Registry {
   std::vector<const PolicyEntry*> policies() const;  // sorted by name
   std::string policy_names() const;                  // "greedy, random"
 
+  // Throws UsageError on an empty or duplicate name.
+  void add_algorithm(AlgorithmEntry entry);
+  // Throws UsageError naming the available algorithms.
+  const AlgorithmEntry& algorithm(const std::string& name) const;
+  bool has_algorithm(const std::string& name) const { return algorithms_.count(name) != 0; }
+  std::vector<const AlgorithmEntry*> algorithms() const;  // sorted by name
+  std::string algorithm_names() const;
+
   // Entries added while a plug-in registers are stamped with its path.
   void set_current_origin(std::string origin) { current_origin_ = std::move(origin); }
   void note_plugin(std::string path) { plugins_.push_back(std::move(path)); }
@@ -36,6 +45,7 @@ class Registry {
 
  private:
   std::map<std::string, PolicyEntry> policies_;
+  std::map<std::string, AlgorithmEntry> algorithms_;
   std::vector<std::string> plugins_;
   std::string current_origin_ = "built-in";
 };

@@ -1,0 +1,61 @@
+// The interface every learning algorithm implements (algorithms.md). One shared policy
+// for every UAV: the algorithm samples the environments, learns, and can hand out a
+// Policy that acts with its current weights. A run is a pure function of the
+// configuration and seed, whatever the thread count.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/config/config.h"
+#include "core/config/schema.h"
+#include "core/env/episode_metrics.h"
+#include "core/env/scenario.h"
+#include "core/io/location.h"
+#include "core/policy.h"
+
+namespace uavmarl {
+
+struct TrainContext {
+  const config::Config& config;
+  EnvConfig env;
+  std::shared_ptr<const Scenario> scenario;
+  uint64_t seed = 0;
+};
+
+// What one training iteration did.
+struct IterationStats {
+  int64_t env_steps = 0;                 // environment steps sampled in this iteration
+  int64_t agent_steps = 0;               // UAV actions sampled in this iteration
+  std::vector<EpisodeMetrics> episodes;  // episodes that finished in this iteration
+  // The algorithm's scalars, in the order of Algorithm::scalar_names().
+  std::vector<double> scalars;
+};
+
+class Algorithm {
+ public:
+  virtual ~Algorithm() = default;
+  virtual IterationStats train_iteration() = 0;
+  // Learning-curve columns the algorithm reports: policy_loss, value_loss, entropy, kl,
+  // learning_rate, then any of its own.
+  virtual std::vector<std::string> scalar_names() const = 0;
+  // Everything a checkpoint needs (parameters, optimizer, RNG state, counters).
+  virtual void save(h5::Location group) const = 0;
+  virtual void load(h5::Location group) = 0;
+  // A policy acting with the current weights; argmax unless stochastic.
+  virtual std::unique_ptr<Policy> make_policy(bool stochastic) const = 0;
+};
+
+struct AlgorithmEntry {
+  std::string name;
+  std::string description;
+  std::function<void(config::Schema&)> declare_keys;
+  std::function<std::unique_ptr<Algorithm>(const TrainContext&)> make;
+  std::string origin;
+};
+
+}  // namespace uavmarl

@@ -1,0 +1,50 @@
+#include "core/train/checkpoint_policy.h"
+
+#include <filesystem>
+
+#include "core/config/ini_source.h"
+#include "core/error.h"
+#include "core/io/attribute.h"
+#include "core/io/file.h"
+#include "core/io/group.h"
+
+namespace uavmarl {
+
+LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& registry,
+                                 const config::Schema& schema, const EnvConfig& env,
+                                 std::shared_ptr<const Scenario> scenario) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw UsageError("--checkpoint: '" + path + "' is not a file");
+  }
+  h5::File file = [&] {
+    try {
+      return h5::File::open_read_only(path);
+    } catch (const RunError& e) {
+      throw UsageError("--checkpoint: '" + path + "' is not a readable HDF5 file (" + e.what() +
+                       ")");
+    }
+  }();
+  if (!h5::exists(file, "train/checkpoint") || !h5::has_attr(file, "config") ||
+      !h5::has_attr(file, "algorithm")) {
+    throw UsageError("--checkpoint: '" + path +
+                     "' holds no /train/checkpoint; pass a file written by uavmarl train");
+  }
+  config::Config stored(schema);
+  config::apply_ini_text(stored, h5::read_string_attr(file, "config"), path + ":config");
+  LoadedCheckpoint loaded;
+  loaded.algorithm = h5::read_string_attr(file, "algorithm");
+  const AlgorithmEntry& entry = registry.algorithm(loaded.algorithm);
+  loaded.trained = entry.make(TrainContext{stored, env, std::move(scenario), 0});
+  try {
+    loaded.trained->load(h5::open_group(file, "train/checkpoint"));
+  } catch (const UsageError& e) {
+    throw UsageError("--checkpoint: '" + path + "' does not fit this configuration (" +
+                     std::to_string(env.fleet_size) + " UAVs, observations of " +
+                     std::to_string(Env::observation_size(env)) + " values): " + e.what());
+  } catch (const RunError& e) {
+    throw UsageError("--checkpoint: '" + path + "' is damaged or incomplete: " + e.what());
+  }
+  return loaded;
+}
+
+}  // namespace uavmarl

@@ -1,0 +1,27 @@
+// A policy from a training result file: `uavmarl eval --checkpoint FILE`. The file's own
+// `config` attribute rebuilds the algorithm and its network; /train/checkpoint fills the
+// weights. The evaluation's environment is the caller's, so a checkpoint from another
+// network shape or fleet size is refused with the tensor and both shapes named.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/algorithm.h"
+#include "core/registry.h"
+
+namespace uavmarl {
+
+struct LoadedCheckpoint {
+  std::string algorithm;
+  std::unique_ptr<Algorithm> trained;
+};
+
+// SCHEMA must declare every key of the file's configuration (run, train, env and the
+// algorithms' keys). Throws UsageError for a file that is not a uavmarl training result,
+// names an unknown algorithm, or does not fit ENV.
+LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& registry,
+                                 const config::Schema& schema, const EnvConfig& env,
+                                 std::shared_ptr<const Scenario> scenario);
+
+}  // namespace uavmarl

@@ -1,0 +1,101 @@
+// PPO learns the tiny world (10 x 10 cells, 2 UAVs, 1 depot, 2 clinics, 5 deliveries to
+// finish): after 120,000 environment steps its greedy-action evaluation must beat the
+// random policy by a wide margin in both return and success. And a seeded run is a pure
+// function of its configuration: the same learning curve bits with 1 and 2 threads.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "core/io/attribute.h"
+#include "core/io/file.h"
+#include "core/io/group.h"
+#include "core/io/table_io.h"
+#include "tests/support/run_command.h"
+
+namespace uavmarl {
+namespace {
+
+const std::string kTinyWorld = std::string("--config ") + UAVMARL_SOURCE_DIR +
+                               "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
+                               "/tests/algorithms/data/tiny_scenario.csv";
+const std::string kTinyPpo =
+    " --algo ppo --ppo.lr 1e-3 --ppo.hidden 64,64 --ppo.num_epochs 8 --ppo.train_batch_size 2000 "
+    "--train.workers 4 --quiet --seed 5";
+
+double summary(const std::string& path, const std::string& attr) {
+  auto file = h5::File::open_read_only(path);
+  return h5::read_double_attr(h5::open_group(file, "eval/summary"), attr);
+}
+
+TEST(PpoLearning, BeatsRandomClearlyOnTheTinyWorld) {
+  test::ScratchDir dir;
+  const auto trained = test::run_uavmarl(
+      "train " + kTinyWorld + kTinyPpo + " --train.env_steps 120000 --episodes 200 --out ppo.h5",
+      dir.path());
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  const auto random = test::run_uavmarl(
+      "eval " + kTinyWorld + " --policy random --episodes 200 --seed 5 --quiet --out random.h5",
+      dir.path());
+  ASSERT_EQ(random.exit_code, 0) << random.output;
+
+  const double ppo_return = summary(dir.file("ppo.h5"), "episode_return_mean");
+  const double random_return = summary(dir.file("random.h5"), "episode_return_mean");
+  const double ppo_success = summary(dir.file("ppo.h5"), "success_mean");
+  const double random_success = summary(dir.file("random.h5"), "success_mean");
+  // Random play earns about -290 and never succeeds; greedy earns about +290 with 100%.
+  // Margins: PPO must gain at least 300 in return and reach 50% success.
+  EXPECT_GT(ppo_return, random_return + 300.0) << ppo_return << " vs " << random_return;
+  EXPECT_GT(ppo_success, random_success + 0.5) << ppo_success << " vs " << random_success;
+
+  auto file = h5::File::open_read_only(dir.file("ppo.h5"));
+  EXPECT_EQ(h5::table_rows(file, "train/curve"), 60u);  // 120000 / 2000 per iteration
+  EXPECT_TRUE(h5::exists(file, "train/checkpoint/parameters"));
+  EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "ppo");
+
+  // eval --checkpoint rebuilds the policy from the file and repeats the final evaluation.
+  const auto again = test::run_uavmarl(
+      "eval --checkpoint ppo.h5 " + kTinyWorld + " --episodes 200 --seed 5 --quiet --out again.h5",
+      dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"), ppo_return);
+
+  // Bad checkpoints: another fleet size, a file without a checkpoint, a truncated file.
+  const auto other_fleet = test::run_uavmarl(
+      "eval --checkpoint ppo.h5 " + kTinyWorld + " --fleet 3 --quiet --out x.h5", dir.path());
+  EXPECT_EQ(other_fleet.exit_code, 2);
+  EXPECT_NE(other_fleet.output.find("actor/0/weight"), std::string::npos) << other_fleet.output;
+  const auto not_trained =
+      test::run_uavmarl("eval --checkpoint random.h5 --quiet --out y.h5", dir.path());
+  EXPECT_EQ(not_trained.exit_code, 2);
+  EXPECT_NE(not_trained.output.find("no /train/checkpoint"), std::string::npos);
+  std::filesystem::resize_file(dir.file("ppo.h5"), 4096);
+  const auto truncated = test::run_uavmarl(
+      "eval --checkpoint ppo.h5 " + kTinyWorld + " --quiet --out z.h5", dir.path());
+  EXPECT_EQ(truncated.exit_code, 2);
+  EXPECT_NE(truncated.output.find("ppo.h5"), std::string::npos) << truncated.output;
+}
+
+TEST(PpoLearning, SameSeedSameCurveWithOneOrTwoThreads) {
+  test::ScratchDir dir;
+  for (const char* threads : {"1", "2"}) {
+    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
+                                         " --train.env_steps 8000 --episodes 5 --threads " +
+                                         threads + " --out t" + threads + ".h5",
+                                     dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  auto one = h5::File::open_read_only(dir.file("t1.h5"));
+  auto two = h5::File::open_read_only(dir.file("t2.h5"));
+  for (const char* field : {"episode_return_mean", "policy_loss", "value_loss", "kl", "entropy"}) {
+    const auto a = h5::read_column<double>(one, "train/curve", field);
+    const auto b = h5::read_column<double>(two, "train/curve", field);
+    ASSERT_EQ(a.size(), 4u);
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(std::memcmp(&a[k], &b[k], sizeof(double)), 0) << field << " row " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace uavmarl
