@@ -24,28 +24,15 @@ namespace uavmarl::cli {
 namespace {
 
 const CommandOptions kEvalOptions{
-    .switches = {{"overwrite",
-                  "replace an existing result file (only once the new one is complete)"}},
+    .switches = {overwrite_switch()},
     .values = {{"checkpoint", "FILE",
                 "evaluate the policy trained into FILE (a result of uavmarl train)"}}};
-
-// The training keys too: a checkpoint's stored configuration names them all.
-config::Schema eval_schema(const Registry& registry) {
-  config::Schema schema;
-  config::declare_run_keys(schema);
-  declare_train_keys(schema);
-  declare_env_keys(schema);
-  for (const AlgorithmEntry* entry : registry.algorithms()) {
-    if (entry->declare_keys) entry->declare_keys(schema);
-  }
-  return schema;
-}
 
 }  // namespace
 
 int run_eval(const Args& args) {
   Registry& registry = registry_for(args);
-  const config::Schema schema = eval_schema(registry);
+  const config::Schema schema = run_schema(registry);
   const ParsedCommandLine parsed = parse_command_line(schema, "eval", args, kEvalOptions);
   if (parsed.help) {
     std::fputs(help_text(schema, "eval", {}, kEvalOptions).c_str(), stdout);

@@ -2,6 +2,9 @@
 
 #include "algorithms/register_builtin.h"
 #include "cli/options.h"
+#include "core/config/run_keys.h"
+#include "core/env/env_keys.h"
+#include "core/train/train_keys.h"
 #include "plugins/plugin_loader.h"
 
 namespace uavmarl::cli {
@@ -16,6 +19,21 @@ Registry& registry_for(const Args& args) {
     for (const std::string& path : plugin_paths(args)) load_plugin(registry, path);
   }
   return registry;
+}
+
+config::Schema run_schema(const Registry& registry) {
+  config::Schema schema;
+  config::declare_run_keys(schema);
+  declare_train_keys(schema);
+  declare_env_keys(schema);
+  for (const AlgorithmEntry* entry : registry.algorithms()) {
+    if (entry->declare_keys) entry->declare_keys(schema);
+  }
+  return schema;
+}
+
+SwitchOption overwrite_switch() {
+  return {"overwrite", "replace an existing result file (only once the new one is complete)"};
 }
 
 }  // namespace uavmarl::cli

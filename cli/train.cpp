@@ -21,27 +21,13 @@
 namespace uavmarl::cli {
 namespace {
 
-const CommandOptions kTrainOptions{
-    .switches = {{"overwrite",
-                  "replace an existing result file (only once the new one is complete)"}},
-    .values = {}};
-
-config::Schema train_schema(const Registry& registry) {
-  config::Schema schema;
-  config::declare_run_keys(schema);
-  declare_train_keys(schema);
-  declare_env_keys(schema);
-  for (const AlgorithmEntry* entry : registry.algorithms()) {
-    if (entry->declare_keys) entry->declare_keys(schema);
-  }
-  return schema;
-}
+const CommandOptions kTrainOptions{.switches = {overwrite_switch()}, .values = {}};
 
 }  // namespace
 
 int run_train(const Args& args) {
   Registry& registry = registry_for(args);
-  const config::Schema schema = train_schema(registry);
+  const config::Schema schema = run_schema(registry);
   const ParsedCommandLine parsed = parse_command_line(schema, "train", args, kTrainOptions);
   if (parsed.help) {
     std::fputs(help_text(schema, "train", {}, kTrainOptions).c_str(), stdout);
