@@ -53,7 +53,7 @@ void run_gemm(const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, MatrixRef<
 
 // Few columns (acting: one per agent): packing the weights, as GEMM does, would cost as
 // much as the product. This kernel streams A once and keeps a block of C in registers:
-// kPackets vectors of rows by kCols columns of accumulators.
+// up to kPackets vectors of rows by kCols columns of accumulators.
 #ifdef EIGEN_VECTORIZE_AVX512
 constexpr int kPackets = 3;  // 24 accumulators of 32 registers
 constexpr int kCols = 8;
@@ -63,72 +63,85 @@ constexpr int kCols = 4;
 #endif
 constexpr Index kSmallBatch = 16;
 
-template <class S, int Cols>
+template <class S, int Packets, int Cols>
 void small_batch_block(const S* a, Index lda, Index k, const S* b, Index ldb, S* c, Index ldc) {
   using Packet = typename Eigen::internal::packet_traits<S>::type;
   constexpr int kLanes = Eigen::internal::packet_traits<S>::size;
-  Packet acc[Cols][kPackets];
+  Packet acc[Cols][Packets];
   for (int j = 0; j < Cols; ++j) {
-    for (int p = 0; p < kPackets; ++p) {
+    for (int p = 0; p < Packets; ++p) {
       acc[j][p] = Eigen::internal::ploadu<Packet>(c + j * ldc + p * kLanes);
     }
   }
   for (Index kk = 0; kk < k; ++kk) {
-    Packet column[kPackets];
-    for (int p = 0; p < kPackets; ++p) {
+    Packet column[Packets];
+    for (int p = 0; p < Packets; ++p) {
       column[p] = Eigen::internal::ploadu<Packet>(a + kk * lda + p * kLanes);
     }
     for (int j = 0; j < Cols; ++j) {
       const Packet scale = Eigen::internal::pset1<Packet>(b[j * ldb + kk]);
-      for (int p = 0; p < kPackets; ++p) {
+      for (int p = 0; p < Packets; ++p) {
         acc[j][p] = Eigen::internal::pmadd(column[p], scale, acc[j][p]);
       }
     }
   }
   for (int j = 0; j < Cols; ++j) {
-    for (int p = 0; p < kPackets; ++p) {
+    for (int p = 0; p < Packets; ++p) {
       Eigen::internal::pstoreu(c + j * ldc + p * kLanes, acc[j][p]);
     }
   }
 }
 
-// C += A B for the first ROWS rows (a multiple of the block height) and COLS columns.
+// C += A B for COLS columns over the leading rows that fill whole packets: blocks of
+// kPackets packets, then one block of fewer for the rest (256 rows = 5 x 48 + 16).
+// Returns how many rows that was.
 template <class S, int Cols>
-void small_batch_columns(const ConstMatrixRef<S>& a, const S* b, Index ldb, S* c, Index ldc,
-                         Index rows) {
-  constexpr Index kBlockRows = kPackets * Eigen::internal::packet_traits<S>::size;
-  for (Index r = 0; r < rows; r += kBlockRows) {
-    small_batch_block<S, Cols>(a.data() + r, a.outerStride(), a.cols(), b, ldb, c + r, ldc);
+Index small_batch_columns(const ConstMatrixRef<S>& a, const S* b, Index ldb, S* c, Index ldc) {
+  constexpr Index kLanes = Eigen::internal::packet_traits<S>::size;
+  const Index rows = a.rows();
+  const Index lda = a.outerStride();
+  const Index k = a.cols();
+  Index r = 0;
+  for (; r + kPackets * kLanes <= rows; r += kPackets * kLanes) {
+    small_batch_block<S, kPackets, Cols>(a.data() + r, lda, k, b, ldb, c + r, ldc);
   }
+  if constexpr (kPackets > 2) {
+    if (r + 2 * kLanes <= rows) {
+      small_batch_block<S, 2, Cols>(a.data() + r, lda, k, b, ldb, c + r, ldc);
+      r += 2 * kLanes;
+    }
+  }
+  if (r + kLanes <= rows) {
+    small_batch_block<S, 1, Cols>(a.data() + r, lda, k, b, ldb, c + r, ldc);
+    r += kLanes;
+  }
+  return r;
 }
 
 template <class S, int Cols = kCols>
-void small_batch_tail(int cols, const ConstMatrixRef<S>& a, const S* b, Index ldb, S* c, Index ldc,
-                      Index rows) {
+Index small_batch_tail(int cols, const ConstMatrixRef<S>& a, const S* b, Index ldb, S* c,
+                       Index ldc) {
   if constexpr (Cols > 0) {
-    if (cols == Cols) {
-      small_batch_columns<S, Cols>(a, b, ldb, c, ldc, rows);
-    } else {
-      small_batch_tail<S, Cols - 1>(cols, a, b, ldb, c, ldc, rows);
-    }
+    if (cols == Cols) return small_batch_columns<S, Cols>(a, b, ldb, c, ldc);
+    return small_batch_tail<S, Cols - 1>(cols, a, b, ldb, c, ldc);
   }
+  return 0;
 }
 
 // C += A B with A plain and C of at most kSmallBatch columns, for the leading rows that fill
-// whole blocks; returns how many rows that was.
+// whole packets; returns how many rows that was.
 template <class S>
 Index small_batch_rows(const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, MatrixRef<S> c) {
-  constexpr Index kBlockRows = kPackets * Eigen::internal::packet_traits<S>::size;
-  const Index rows = c.rows() / kBlockRows * kBlockRows;
-  if (rows == 0) return 0;
+  Index rows = 0;
   Index col = 0;
   for (; col + kCols <= c.cols(); col += kCols) {
-    small_batch_columns<S, kCols>(a, b.data() + col * b.outerStride(), b.outerStride(),
-                                  c.data() + col * c.outerStride(), c.outerStride(), rows);
+    rows = small_batch_columns<S, kCols>(a, b.data() + col * b.outerStride(), b.outerStride(),
+                                         c.data() + col * c.outerStride(), c.outerStride());
   }
   if (col < c.cols()) {
-    small_batch_tail<S>(static_cast<int>(c.cols() - col), a, b.data() + col * b.outerStride(),
-                        b.outerStride(), c.data() + col * c.outerStride(), c.outerStride(), rows);
+    rows =
+        small_batch_tail<S>(static_cast<int>(c.cols() - col), a, b.data() + col * b.outerStride(),
+                            b.outerStride(), c.data() + col * c.outerStride(), c.outerStride());
   }
   return rows;
 }

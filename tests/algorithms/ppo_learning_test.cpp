@@ -4,6 +4,7 @@
 // function of its configuration: the same learning curve bits with 1 and 2 threads.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstring>
 #include <filesystem>
 
@@ -95,6 +96,30 @@ TEST(PpoLearning, SameSeedSameCurveWithOneOrTwoThreads) {
       EXPECT_EQ(std::memcmp(&a[k], &b[k], sizeof(double)), 0) << field << " row " << k;
     }
   }
+}
+
+}  // namespace
+}  // namespace uavmarl
+
+namespace uavmarl {
+namespace {
+
+TEST(PpoTraining, InterruptKeepsTheCurveAndACheckpointAndExits130) {
+  test::ScratchDir dir;
+  const std::string command = "cd '" + dir.path() + "' && timeout --preserve-status -s INT 2 '" +
+                              std::string(UAVMARL_BINARY) + "' train " + kTinyWorld + kTinyPpo +
+                              " --train.env_steps 50M --out run.h5 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("run.h5")));  // not complete: not renamed
+  ASSERT_TRUE(std::filesystem::exists(dir.file("run.h5.partial")));
+  auto file = h5::File::open_read_only(dir.file("run.h5.partial"));
+  const auto rows = h5::table_rows(file, "train/curve");
+  EXPECT_GT(rows, 0u);
+  const auto group = h5::open_group(file, "train/checkpoint");
+  EXPECT_EQ(h5::read_int_attr(group, "iteration"), static_cast<int64_t>(rows));
+  EXPECT_EQ(h5::read_int_attr(group, "complete"), 0);
 }
 
 }  // namespace

@@ -47,11 +47,17 @@ TEST(Gemm, AllTranspositionsMatchANaiveProduct) {
 }
 
 TEST(Gemm, FloatSmallBatchMatchesDouble) {
-  const MatrixD a = testing::random_matrix(512, 48, 4);
-  const MatrixD b = testing::random_matrix(48, 8, 5);
-  Matrix<float> c = Matrix<float>::Zero(512, 8);
-  add_product<float>(a.cast<float>(), Op::kPlain, b.cast<float>(), Op::kPlain, c);
-  EXPECT_LT((c.cast<double>() - a * b).cwiseAbs().maxCoeff(), 1e-4);
+  // Row counts that end in blocks of 3, 2 and 1 packets and a remainder; 1 to 16 columns.
+  for (const Index m : {5, 16, 37, 128, 256, 532}) {
+    for (const Index n : {1, 3, 8, 11, 16}) {
+      const Matrix<float> a = testing::random_matrix(m, 48, 4).cast<float>();
+      const Matrix<float> b = testing::random_matrix(48, n, 5).cast<float>();
+      Matrix<float> c = Matrix<float>::Ones(m, n);
+      add_product<float>(a, Op::kPlain, b, Op::kPlain, c);
+      const MatrixD want = (a.cast<double>() * b.cast<double>()).array() + 1.0;
+      EXPECT_LT((c.cast<double>() - want).cwiseAbs().maxCoeff(), 1e-4) << m << "x" << n;
+    }
+  }
 }
 
 TEST(Gemm, BlocksOfLargerMatricesAreOperands) {
