@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "algorithms/common/gae.h"
+#include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
@@ -40,6 +41,13 @@ Ppo::Ppo(const TrainContext& context)
   agents_ = envs_.agents();
   obs_size_ = envs_.observation_size();
   samples_ = static_cast<int64_t>(agents_) * fragment_;
+  if (samples_ < config_.minibatch_size) {
+    throw UsageError("ppo.minibatch_size = " + std::to_string(config_.minibatch_size) +
+                     " is larger than an iteration's " + std::to_string(samples_) +
+                     " samples (ppo.train_batch_size, train.workers x train.envs_per_worker, "
+                     "fleet.size); allowed: at most " +
+                     std::to_string(samples_));
+  }
   const auto n = static_cast<size_t>(samples_);
   obs_.resize(n * obs_size_);
   actions_.resize(n);

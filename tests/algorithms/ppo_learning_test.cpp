@@ -124,3 +124,30 @@ TEST(PpoTraining, InterruptKeepsTheCurveAndACheckpointAndExits130) {
 
 }  // namespace
 }  // namespace uavmarl
+
+namespace uavmarl {
+namespace {
+
+TEST(TrainCommand, BadInputExitsTwoAndLeavesNoFile) {
+  test::ScratchDir dir;
+  const struct {
+    std::string arguments;
+    const char* expected;
+  } cases[] = {
+      {"train --algo nope", "available algorithms are: ppo"},
+      {"train --ppo.minibatch_size 128 --ppo.train_batch_size 16 --fleet 2", "ppo.minibatch_size"},
+      {"train --ppo.hidden 64,x", "ppo.hidden"},
+      {"train --ppo.lr -1", "ppo.lr"},
+      {"train --train.env_steps 0", "train.env_steps"},
+  };
+  for (const auto& c : cases) {
+    const auto r = test::run_uavmarl(c.arguments + " --out bad.h5 --quiet", dir.path());
+    EXPECT_EQ(r.exit_code, 2) << c.arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.h5")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.h5.partial")));
+  }
+}
+
+}  // namespace
+}  // namespace uavmarl
