@@ -6,6 +6,7 @@
 #include "cli/options.h"
 #include "core/bench/bench_keys.h"
 #include "core/bench/env_bench.h"
+#include "core/bench/nn_bench.h"
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
 #include "core/error.h"
@@ -24,8 +25,10 @@ void print_rows(const std::vector<BenchRow>& rows) {
   std::printf("  %-20s %5s %7s %16s %16s %16s %8s\n", "figure", "N", "threads", "median", "min",
               "max", "ratio");
   for (const BenchRow& r : rows) {
-    std::printf("  %-20s %5d %7d %16.0f %16.0f %16.0f %8.2f  %s\n", r.name.c_str(), r.fleet_size,
-                r.threads, r.median, r.min, r.max, r.ratio, r.unit.c_str());
+    const int decimals = r.median < 1000 ? 1 : 0;  // latencies in us, rates in the millions
+    std::printf("  %-20s %5d %7d %16.*f %16.*f %16.*f %8.2f  %s\n", r.name.c_str(), r.fleet_size,
+                r.threads, decimals, r.median, decimals, r.min, decimals, r.max, r.ratio,
+                r.unit.c_str());
   }
 }
 
@@ -41,13 +44,15 @@ int run_bench(const Args& args) {
   declare_bench_keys(schema);
   const ParsedCommandLine parsed = parse_command_line(schema, "bench", rest, kBenchOptions);
   if (parsed.help || suite.empty()) {
-    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env\n\n",
+    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env, nn\n\n",
                parsed.help ? stdout : stderr);
-    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env");
+    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env, nn");
     std::fputs(help_text(schema, "bench", {"bench", "run"}, kBenchOptions).c_str(), stdout);
     return kExitOk;
   }
-  if (suite != "env") throw UsageError("bench: unknown suite '" + suite + "'; suites are: env");
+  if (suite != "env" && suite != "nn") {
+    throw UsageError("bench: unknown suite '" + suite + "'; suites are: env, nn");
+  }
 
   const EnvConfig env = env_config_from(parsed.config);
   const config::RunSettings run = config::run_settings_from(parsed.config);
@@ -58,16 +63,28 @@ int run_bench(const Args& args) {
                                                         : h5::ExistingFile::kRefuse);
   }
   const int all_threads = resolve_thread_count(run.threads);
-  EnvBenchOptions options;
-  options.thread_counts = all_threads > 1 ? std::vector<int>{1, all_threads} : std::vector<int>{1};
-  options.envs = settings.envs;
-  options.steps_per_repeat = settings.env_steps;
-  options.repeats = settings.repeats;
-  std::printf(
-      "bench env: simulator steps with observations, random actions, %d environments, "
-      "median of %d runs (ratio: speed-up over 1 thread)\n",
-      options.envs, options.repeats);
-  const std::vector<BenchRow> rows = bench_env(env, options);
+  std::vector<BenchRow> rows;
+  if (suite == "env") {
+    EnvBenchOptions options;
+    options.thread_counts =
+        all_threads > 1 ? std::vector<int>{1, all_threads} : std::vector<int>{1};
+    options.envs = settings.envs;
+    options.steps_per_repeat = settings.env_steps;
+    options.repeats = settings.repeats;
+    std::printf(
+        "bench env: simulator steps with observations, random actions, %d environments, "
+        "median of %d runs (ratio: speed-up over 1 thread)\n",
+        options.envs, options.repeats);
+    rows = bench_env(env, options);
+  } else {
+    NnBenchOptions options;
+    options.repeats = settings.repeats;
+    std::printf(
+        "bench nn: PPO's SGD on 48 -> 512-256-128 actor and critic, minibatch %d, one "
+        "thread, median of %d runs (ratio: SGD over the matrix products alone)\n",
+        options.minibatch, options.repeats);
+    rows = bench_nn(options);
+  }
   print_rows(rows);
   if (out) {
     write_run_metadata(out->file(), {parsed.command_line, parsed.config.to_ini(), "bench-" + suite,

@@ -76,10 +76,18 @@ TEST(BenchCommand, EnvSuitePrintsThroughput) {
   EXPECT_NE(r.output.find("agent_steps/s"), std::string::npos);
 }
 
+TEST(BenchCommand, NnSuitePrintsSgdCeilingAndActing) {
+  const auto r = run_uavmarl("bench nn --repeats 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* figure : {"ppo_sgd", "matmul_ceiling", "acting_step_8_uavs"}) {
+    EXPECT_NE(r.output.find(figure), std::string::npos) << r.output;
+  }
+}
+
 TEST(BenchCommand, UnknownSuiteIsUsageError) {
   const auto r = run_uavmarl("bench gpu");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("suites are: env"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("suites are: env, nn"), std::string::npos) << r.output;
 }
 
 TEST(HelpCommand, ListsKeysWithDefaultsAndUnits) {
