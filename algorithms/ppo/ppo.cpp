@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "algorithms/common/gae.h"
+#include "algorithms/ppo/ppo_loss.h"
 #include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
@@ -173,12 +174,7 @@ void Ppo::learn(IterationStats& stats) {
                    mean_kl,
                    config_.lr,
                    kl_coeff_};
-  // RLlib's adaptation, on the iteration's mean KL.
-  if (mean_kl > 2.0 * config_.kl_target) {
-    kl_coeff_ *= 1.5;
-  } else if (mean_kl < 0.5 * config_.kl_target) {
-    kl_coeff_ *= 0.5;
-  }
+  kl_coeff_ = adapt_kl_coeff(kl_coeff_, mean_kl, config_.kl_target);  // RLlib's, on the mean KL
 }
 
 void Ppo::learn_minibatch(std::span<const int> indices, double& policy_loss, double& value_loss,
@@ -198,16 +194,12 @@ void Ppo::learn_minibatch(std::span<const int> indices, double& policy_loss, dou
   new_dist_.kl_from(old_dist_, mb_kl_);
   new_dist_.entropy(mb_entropy_);
   const double inv_m = 1.0 / m;
-  const double clip = config_.clip_param;
   for (int j = 0; j < m; ++j) {
     const size_t k = static_cast<size_t>(indices[j]);
-    const double advantage = advantages_[k];
-    const double ratio = std::exp(static_cast<double>(mb_logp_(j)) - logp_[k]);
-    const double unclipped = advantage * ratio;
-    const double clipped = advantage * std::clamp(ratio, 1.0 - clip, 1.0 + clip);
-    policy_loss -= std::min(unclipped, clipped) * inv_m;
-    // d(-min(.))/dlogp: the unclipped term carries the gradient when it is the minimum.
-    mb_coeff_(j) = static_cast<float>(unclipped <= clipped ? -unclipped * inv_m : 0.0);
+    const SurrogateTerm term =
+        ppo_surrogate(advantages_[k], mb_logp_(j), logp_[k], config_.clip_param);
+    policy_loss += term.loss * inv_m;
+    mb_coeff_(j) = static_cast<float>(term.dloss_dlogp * inv_m);
   }
   logits_grad_.setZero();
   new_dist_.add_log_prob_grad(mb_actions_, mb_coeff_, logits_grad_);
@@ -223,12 +215,10 @@ void Ppo::learn_minibatch(std::span<const int> indices, double& policy_loss, dou
 
   const auto values = net_.critic.forward(mb_obs_);
   for (int j = 0; j < m; ++j) {
-    const double error = values(0, j) - targets_[static_cast<size_t>(indices[j])];
-    const double squared = error * error;
-    value_loss += std::min(squared, config_.vf_clip_param) * inv_m;
-    // The clamp to [0, vf_clip] has no gradient where it is active.
-    value_grad_(0, j) = static_cast<float>(
-        squared < config_.vf_clip_param ? config_.vf_loss_coeff * 2.0 * error * inv_m : 0.0);
+    const ValueTerm term = ppo_value_error(values(0, j), targets_[static_cast<size_t>(indices[j])],
+                                           config_.vf_clip_param);
+    value_loss += term.loss * inv_m;
+    value_grad_(0, j) = static_cast<float>(config_.vf_loss_coeff * term.dloss_dvalue * inv_m);
   }
   net_.critic.backward(value_grad_);
   if (config_.grad_clip > 0)
