@@ -1,22 +1,9 @@
 #include "algorithms/ppo/actor_critic.h"
 
 namespace uavmarl {
-namespace {
-
-nn::MlpSpec spec(int inputs, const std::vector<int>& hidden, int outputs) {
-  nn::MlpSpec s;
-  s.input_size = inputs;
-  s.hidden_sizes.assign(hidden.begin(), hidden.end());
-  s.output_size = outputs;
-  s.hidden_activation = nn::Activation::kTanh;
-  return s;
-}
-
-}  // namespace
-
 ActorCritic::ActorCritic(int observation_size, const std::vector<int>& hidden, uint64_t init_seed)
-    : actor(params, "actor", spec(observation_size, hidden, kActionCount)),
-      critic(params, "critic", spec(observation_size, hidden, 1)) {
+    : actor(params, "actor", nn::MlpSpec::tanh_net(observation_size, hidden, kActionCount)),
+      critic(params, "critic", nn::MlpSpec::tanh_net(observation_size, hidden, 1)) {
   Rng init_rng(init_seed);
   actor.init_normc(init_rng, 1.0f, 0.01f);
   critic.init_normc(init_rng, 1.0f, 1.0f);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/env/env.h"
 #include "core/env/rng.h"
 #include "core/nn/adam.h"
 #include "core/nn/categorical.h"
@@ -28,14 +29,6 @@ double rate(double seconds, Fn&& fn) {
     elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   } while (elapsed < seconds);
   return calls / elapsed;
-}
-
-nn::MlpSpec spec(int inputs, const std::vector<int>& hidden, int outputs) {
-  nn::MlpSpec s;
-  s.input_size = inputs;
-  s.hidden_sizes.assign(hidden.begin(), hidden.end());
-  s.output_size = outputs;
-  return s;
 }
 
 // The matrix products of one SGD step of one MLP: per layer, forward W X, backward
@@ -80,12 +73,13 @@ struct ProductShapes {
 std::vector<BenchRow> bench_nn(const NnBenchOptions& o) {
   Rng rng(2024);
   nn::ParameterSet<float> params;
-  nn::Mlp<float> actor(params, "actor", spec(o.observation_size, o.hidden, 5));
-  nn::Mlp<float> critic(params, "critic", spec(o.observation_size, o.hidden, 1));
+  nn::Mlp<float> actor(params, "actor",
+                       nn::MlpSpec::tanh_net(o.observation_size, o.hidden, kActionCount));
+  nn::Mlp<float> critic(params, "critic", nn::MlpSpec::tanh_net(o.observation_size, o.hidden, 1));
   actor.init_normc(rng, 1.0f, 0.01f);
   critic.init_normc(rng, 1.0f, 1.0f);
   nn::Adam<float> adam(params);
-  nn::Matrix<float> obs(o.observation_size, o.minibatch), logits_grad(5, o.minibatch),
+  nn::Matrix<float> obs(o.observation_size, o.minibatch), logits_grad(kActionCount, o.minibatch),
       value_grad(1, o.minibatch);
   nn::fill_normal<float>(rng, obs);
   nn::fill_normal<float>(rng, logits_grad);

@@ -29,7 +29,7 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
   cell_count_.assign(cells, 0);
   component_.resize(fleet_size_);
   stayed_.resize(fleet_size_);
-  sort_keys_.resize(std::max(fleet_size_ + 8, config_.max_active));  // + rank padding
+  sort_keys_.resize(std::max(fleet_size_, config_.max_active));  // others or pending tasks
   obs_context_.pending.resize(config_.max_active);
   rank_keys_.resize(std::max(fleet_size_ + 8, 32));  // padded blocks of 8, 16 or 32
   ranks_.resize(std::max(fleet_size_ + 8, 32));

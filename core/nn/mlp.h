@@ -26,6 +26,16 @@ struct MlpSpec {
   Activation hidden_activation = Activation::kTanh;
   Activation output_activation = Activation::kIdentity;
   bool needs_input_grad = false;
+
+  // RLlib's FC net as the algorithms use it: tanh hidden layers, linear output, no input
+  // gradient (hidden sizes come from configuration keys as ints).
+  static MlpSpec tanh_net(Index inputs, const std::vector<int>& hidden, Index outputs) {
+    MlpSpec spec;
+    spec.input_size = inputs;
+    spec.hidden_sizes.assign(hidden.begin(), hidden.end());
+    spec.output_size = outputs;
+    return spec;
+  }
 };
 
 template <class S>
