@@ -43,9 +43,16 @@ class Algorithm {
   // Learning-curve columns the algorithm reports: policy_loss, value_loss, entropy, kl,
   // learning_rate, then any of its own.
   virtual std::vector<std::string> scalar_names() const = 0;
-  // Everything a checkpoint needs (parameters, optimizer, RNG state, counters).
+  // The learner's state: parameters, optimizer, RNG states, counters and coefficients.
+  // load() is all that `eval --checkpoint` needs, so it must not touch the environments.
   virtual void save(h5::Location group) const = 0;
   virtual void load(h5::Location group) = 0;
+  // The sampler's state: every environment mid-episode (save_vec_env_state), recurrent
+  // states, anything else sampling carries between iterations. With save() it is what
+  // `train --resume` needs to continue bit-for-bit (synchronous algorithms, or
+  // train.deterministic). load_sampler() throws UsageError when GROUP does not fit.
+  virtual void save_sampler(h5::Location group) const = 0;
+  virtual void load_sampler(h5::Location group) = 0;
   // A policy acting with the current weights; argmax unless stochastic.
   virtual std::unique_ptr<Policy> make_policy(bool stochastic) const = 0;
 };

@@ -6,6 +6,7 @@
 
 #include "algorithms/common/gae.h"
 #include "algorithms/ppo/ppo_loss.h"
+#include "core/env/vec_env_state.h"
 #include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
@@ -244,6 +245,14 @@ void Ppo::load(h5::Location group) {
   std::copy_n(state.data.begin(), std::min(state.data.size(), s.size()), s.begin());
   rng_.set_state(s);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
+}
+
+void Ppo::save_sampler(h5::Location group) const {
+  save_vec_env_state(h5::require_group(group, "envs"), envs_);
+}
+
+void Ppo::load_sampler(h5::Location group) {
+  load_vec_env_state(h5::open_group(group, "envs"), envs_);
 }
 
 std::unique_ptr<Policy> Ppo::make_policy(bool stochastic) const {

@@ -26,6 +26,8 @@ class Ppo final : public Algorithm {
   std::vector<std::string> scalar_names() const override;
   void save(h5::Location group) const override;
   void load(h5::Location group) override;
+  void save_sampler(h5::Location group) const override;
+  void load_sampler(h5::Location group) override;
   std::unique_ptr<Policy> make_policy(bool stochastic) const override;
 
   int fragment_length() const { return fragment_; }
