@@ -1,12 +1,14 @@
 // `uavmarl bench SUITE`: measured throughput, medians of repeated runs, printed as a
-// table and, with --out, written to /bench. Suites: env.
+// table and, with --out, written to /bench. Suites: env, nn, train.
 #include <cstdio>
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "cli/registry_setup.h"
 #include "core/bench/bench_keys.h"
 #include "core/bench/env_bench.h"
 #include "core/bench/nn_bench.h"
+#include "core/bench/train_bench.h"
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
 #include "core/error.h"
@@ -32,26 +34,49 @@ void print_rows(const std::vector<BenchRow>& rows) {
   }
 }
 
+// "a2c,ppo" -> {"a2c", "ppo"}, checked against the registry; empty: all, ppo first.
+std::vector<std::string> algorithms_to_bench(const Registry& registry, const std::string& list) {
+  std::vector<std::string> names;
+  if (list.empty()) {
+    if (registry.has_algorithm("ppo")) names.push_back("ppo");
+    for (const AlgorithmEntry* entry : registry.algorithms()) {
+      if (entry->name != "ppo") names.push_back(entry->name);
+    }
+    return names;
+  }
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    if (!registry.has_algorithm(name)) {
+      throw UsageError("--bench.algorithms: unknown algorithm '" + name +
+                       "'; available algorithms are: " + registry.algorithm_names());
+    }
+    names.push_back(name);
+    start = comma + 1;
+  }
+  return names;
+}
+
 }  // namespace
 
 int run_bench(const Args& args) {
   const bool has_suite = !args.empty() && !args[0].starts_with("-");
   const std::string suite = has_suite ? args[0] : "";
   const Args rest(args.begin() + (has_suite ? 1 : 0), args.end());
-  config::Schema schema;
-  config::declare_run_keys(schema);
-  declare_env_keys(schema);
+  const Registry& registry = registry_for(rest);
+  config::Schema schema = run_schema(registry);
   declare_bench_keys(schema);
   const ParsedCommandLine parsed = parse_command_line(schema, "bench", rest, kBenchOptions);
   if (parsed.help || suite.empty()) {
-    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env, nn\n\n",
+    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env, nn, train\n\n",
                parsed.help ? stdout : stderr);
-    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env, nn");
+    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env, nn, train");
     std::fputs(help_text(schema, "bench", {"bench", "run"}, kBenchOptions).c_str(), stdout);
     return kExitOk;
   }
-  if (suite != "env" && suite != "nn") {
-    throw UsageError("bench: unknown suite '" + suite + "'; suites are: env, nn");
+  if (suite != "env" && suite != "nn" && suite != "train") {
+    throw UsageError("bench: unknown suite '" + suite + "'; suites are: env, nn, train");
   }
 
   const EnvConfig env = env_config_from(parsed.config);
@@ -76,6 +101,17 @@ int run_bench(const Args& args) {
         "median of %d runs (ratio: speed-up over 1 thread)\n",
         options.envs, options.repeats);
     rows = bench_env(env, options);
+  } else if (suite == "train") {
+    TrainBenchOptions options;
+    options.algorithms = algorithms_to_bench(registry, settings.algorithms);
+    options.repeats = settings.repeats;
+    options.seconds_per_repeat = settings.train_seconds;
+    options.threads = all_threads;
+    std::printf(
+        "bench train: sampling and learning, N = %d UAVs, steps counted per UAV action, hidden "
+        "512-256-128, %d threads, median of %d runs of %.1f s (ratio: to ppo)\n",
+        env.fleet_size, all_threads, options.repeats, options.seconds_per_repeat);
+    rows = bench_train(registry, parsed.config, options);
   } else {
     NnBenchOptions options;
     options.repeats = settings.repeats;

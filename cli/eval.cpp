@@ -8,17 +8,11 @@
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
 #include "core/error.h"
-#include "core/eval/evaluator.h"
 #include "core/eval/report.h"
 #include "core/exec/interrupt.h"
 #include "core/exec/progress.h"
 #include "core/exec/threads.h"
-#include "core/io/atomic_file.h"
-#include "core/results/eval_writer.h"
-#include "core/results/run_metadata.h"
-#include "core/results/scenario_writer.h"
-#include "core/train/checkpoint_policy.h"
-#include "core/train/train_keys.h"
+#include "core/run/eval_job.h"
 
 namespace uavmarl::cli {
 namespace {
@@ -38,65 +32,33 @@ int run_eval(const Args& args) {
     std::fputs(help_text(schema, "eval", {}, kEvalOptions).c_str(), stdout);
     return kExitOk;
   }
-  const EnvConfig env = env_config_from(parsed.config);
   const config::RunSettings run = config::run_settings_from(parsed.config);
-  const config::EvalSettings settings = config::eval_settings_from(parsed.config);
-  const auto scenario = Scenario::load(env);
-  const std::optional<std::string> checkpoint = parsed.value("checkpoint");
-  LoadedCheckpoint trained;
-  std::string policy_name;
-  PolicyFactory make_policy;
-  if (checkpoint) {
-    trained = load_checkpoint(*checkpoint, registry, schema, env, scenario);
-    policy_name = trained.algorithm;
-    make_policy = [&](const PolicyContext& c) {
-      return trained.trained->make_policy(c.stochastic);
-    };
-  } else {
-    const PolicyEntry& policy = registry.policy(settings.policy);
-    policy_name = policy.name;
-    make_policy = policy.make;
-  }
-  const std::string out_path = config::output_path(parsed.config, policy_name);
-  // Claim the output first: a refused or unwritable path fails before any work.
-  h5::AtomicOutputFile out(out_path, parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace
-                                                                    : h5::ExistingFile::kRefuse);
   InterruptWatch interrupt;
   ProgressReporter progress(stderr, run.log_every_s, run.quiet);
-  EvaluationOptions options;
-  options.episodes = static_cast<int>(settings.episodes);
-  options.record = static_cast<int>(settings.record_episodes);
-  options.seed = static_cast<uint64_t>(run.seed);
-  options.stochastic = settings.stochastic;
-  options.stop = interrupt.flag();
-  options.on_progress = [&](int done, int total) {
-    progress.report("eval " + policy_name + ": " + std::to_string(done) + "/" +
-                        std::to_string(total) + " episodes",
-                    false);
-  };
-  const int threads = resolve_thread_count(run.threads);
-  const EvaluationResult result =
-      run_with_threads(threads, [&] { return evaluate(env, scenario, make_policy, options); });
-  progress.finish();
-  if (result.interrupted) {
+  EvalJob job;
+  job.registry = &registry;
+  job.config = &parsed.config;
+  job.command_line = parsed.command_line;
+  job.checkpoint = parsed.value("checkpoint").value_or("");
+  job.existing =
+      parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace : h5::ExistingFile::kRefuse;
+  job.threads = resolve_thread_count(run.threads);
+  job.stop = interrupt.flag();
+  job.progress = &progress;
+  const EvalJobResult result = run_eval_job(job);
+  const int episodes = static_cast<int>(config::eval_settings_from(parsed.config).episodes);
+  if (result.end == JobEnd::kInterrupted) {
     std::fprintf(stderr, "uavmarl: interrupted after %zu of %d episodes; no result written\n",
-                 result.episodes.size(), options.episodes);
+                 result.eval.episodes.size(), episodes);
     return kExitInterrupted;
   }
-
-  write_run_metadata(out.file(), {parsed.command_line, parsed.config.to_ini(), policy_name,
-                                  static_cast<uint64_t>(run.seed), threads});
-  write_scenario(out.file(), *scenario);
-  write_eval(out.file(), result,
-             {policy_name, checkpoint.value_or(""), settings.stochastic, env.fleet_size});
-  out.commit();
-
+  const EnvConfig env = env_config_from(parsed.config);
   std::printf("%s: %d episodes, N = %d UAVs, arrival rate %g, seed %d, %s (%.2f s on %d threads)\n",
-              policy_name.c_str(), options.episodes, env.fleet_size, env.arrival_rate, run.seed,
-              scenario->origin().c_str(), result.wall_s, threads);
-  std::fputs(format_eval_table(summarise_episodes(result.episodes, env.fleet_size)).c_str(),
+              result.policy.c_str(), episodes, env.fleet_size, env.arrival_rate, run.seed,
+              result.scenario_origin.c_str(), result.eval.wall_s, job.threads);
+  std::fputs(format_eval_table(summarise_episodes(result.eval.episodes, env.fleet_size)).c_str(),
              stdout);
-  std::printf("results: %s\n", out_path.c_str());
+  std::printf("results: %s\n", result.out_path.c_str());
   return kExitOk;
 }
 

@@ -1,27 +1,55 @@
-// `uavmarl train --algo NAME`: trains one algorithm on one configuration; writes the
-// learning curve, the final checkpoint and a final evaluation to one HDF5 file.
+// `uavmarl train --algo NAME`: trains one algorithm on one configuration into one HDF5
+// file (core/run/train_job.h); `--resume FILE` continues an interrupted run.
 #include <cstdio>
 
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "cli/registry_setup.h"
 #include "core/config/run_keys.h"
-#include "core/env/env_keys.h"
 #include "core/error.h"
-#include "core/eval/evaluator.h"
 #include "core/eval/report.h"
 #include "core/exec/interrupt.h"
 #include "core/exec/threads.h"
-#include "core/io/atomic_file.h"
-#include "core/results/eval_writer.h"
-#include "core/results/run_metadata.h"
-#include "core/results/scenario_writer.h"
-#include "core/train/trainer.h"
+#include "core/run/train_job.h"
 
 namespace uavmarl::cli {
 namespace {
 
-const CommandOptions kTrainOptions{.switches = {overwrite_switch()}, .values = {}};
+const CommandOptions kTrainOptions{
+    .switches = {overwrite_switch()},
+    .values = {{"resume", "FILE",
+                "continue the interrupted run whose result is FILE (NAME.h5, or its .partial "
+                "or .ckpt), with its own configuration"}}};
+
+// A resumed run keeps its configuration: only how it runs may change.
+void check_resume_options(const ParsedCommandLine& parsed) {
+  static const char* kAllowed[] = {"run.threads", "run.quiet", "run.log_every"};
+  if (!parsed.config_files.empty() || !parsed.presets.empty() || parsed.has_switch("overwrite")) {
+    throw UsageError(
+        "--resume continues a run with its own configuration; --config, --preset "
+        "and --overwrite cannot be combined with it");
+  }
+  for (const auto& key : parsed.config.schema().keys()) {
+    if (parsed.config.is_default(key.name)) continue;
+    bool allowed = false;
+    for (const char* name : kAllowed) allowed = allowed || key.name == name;
+    if (!allowed) {
+      throw UsageError("--resume continues a run with its own configuration; --" + key.name +
+                       " cannot be changed (allowed with --resume: --threads, --quiet, "
+                       "--log-every)");
+    }
+  }
+}
+
+void print_result(const TrainJobResult& r) {
+  const TrainProgress& p = r.progress;
+  std::printf("%s: %lld iterations, %lld env steps, %lld agent steps in %.1f s; N = %d UAVs\n",
+              r.algorithm.c_str(), static_cast<long long>(p.iterations),
+              static_cast<long long>(p.env_steps), static_cast<long long>(p.agent_steps), p.wall_s,
+              r.fleet_size);
+  std::printf("final evaluation, %zu episodes:\n", r.eval.episodes.size());
+  std::fputs(format_eval_table(summarise_episodes(r.eval.episodes, r.fleet_size)).c_str(), stdout);
+}
 
 }  // namespace
 
@@ -33,68 +61,45 @@ int run_train(const Args& args) {
     std::fputs(help_text(schema, "train", {}, kTrainOptions).c_str(), stdout);
     return kExitOk;
   }
-  const EnvConfig env = env_config_from(parsed.config);
   const config::RunSettings run = config::run_settings_from(parsed.config);
-  const config::EvalSettings eval = config::eval_settings_from(parsed.config);
-  const TrainSettings train = train_settings_from(parsed.config);
-  const AlgorithmEntry& entry = registry.algorithm(train.algorithm);
-  const auto scenario = Scenario::load(env);
-  const std::string out_path = config::output_path(parsed.config, entry.name);
-  h5::AtomicOutputFile out(out_path, parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace
-                                                                    : h5::ExistingFile::kRefuse);
-  const int threads = resolve_thread_count(run.threads);
-  const auto seed = static_cast<uint64_t>(run.seed);
-  write_run_metadata(out.file(),
-                     {parsed.command_line, parsed.config.to_ini(), entry.name, seed, threads});
-  write_scenario(out.file(), *scenario);
+  const std::optional<std::string> resume = parsed.value("resume");
+  if (resume) check_resume_options(parsed);
 
   InterruptWatch interrupt;
   ProgressReporter progress(stderr, run.log_every_s, run.quiet);
-  auto algorithm = entry.make(TrainContext{parsed.config, env, scenario, seed});
-  const TrainLoopResult trained = run_with_threads(threads, [&] {
-    return run_training(
-        *algorithm, out.file(),
-        {entry.name, train.budget_steps, train.count_steps_by, interrupt.flag(), &progress});
-  });
-  progress.finish();
-  write_checkpoint(out.file(), *algorithm, trained);
-  if (trained.interrupted) {
-    out.keep_partial();
-    std::fprintf(stderr,
-                 "uavmarl: interrupted after %lld iterations; checkpoint and curve kept in %s\n",
-                 static_cast<long long>(trained.iterations), out.partial_path().c_str());
-    return kExitInterrupted;
+  TrainJob job;
+  job.registry = &registry;
+  job.config = &parsed.config;
+  job.command_line = parsed.command_line;
+  job.threads = resolve_thread_count(run.threads);
+  job.stop = interrupt.flag();
+  job.progress = &progress;
+  TrainJobResult result;
+  if (resume) {
+    job.out_path = result_path_of(*resume);
+    result = resume_train_job(job, schema);
+  } else {
+    const TrainSettings train = train_settings_from(parsed.config);
+    job.out_path = config::output_path(parsed.config, registry.algorithm(train.algorithm).name);
+    job.existing =
+        parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace : h5::ExistingFile::kRefuse;
+    result = run_train_job(job);
   }
-
-  EvaluationOptions options;
-  options.episodes = static_cast<int>(eval.episodes);
-  options.record = static_cast<int>(eval.record_episodes);
-  options.seed = seed;
-  options.stochastic = eval.stochastic;
-  options.stop = interrupt.flag();
-  const PolicyFactory make_policy = [&](const PolicyContext& context) {
-    return algorithm->make_policy(context.stochastic);
-  };
-  const EvaluationResult result =
-      run_with_threads(threads, [&] { return evaluate(env, scenario, make_policy, options); });
-  if (result.interrupted) {
-    out.keep_partial();
-    std::fprintf(stderr, "uavmarl: interrupted during the final evaluation; training kept in %s\n",
-                 out.partial_path().c_str());
-    return kExitInterrupted;
+  switch (result.end) {
+    case JobEnd::kInterrupted:
+      std::fprintf(stderr, "uavmarl: %s\n", result.message.c_str());
+      return kExitInterrupted;
+    case JobEnd::kFailed:
+      std::fprintf(stderr, "uavmarl: %s\n", result.message.c_str());
+      return kExitRunFailed;
+    case JobEnd::kDone:
+      break;
   }
-  write_eval(out.file(), result, {entry.name, out_path, eval.stochastic, env.fleet_size});
-  out.commit();
-
-  std::printf("%s: %lld iterations, %lld env steps, %lld agent steps in %.1f s; N = %d UAVs\n",
-              entry.name.c_str(), static_cast<long long>(trained.iterations),
-              static_cast<long long>(trained.env_steps),
-              static_cast<long long>(trained.agent_steps), trained.wall_s, env.fleet_size);
-  std::printf("final evaluation, %d episodes (%s):\n", options.episodes,
-              eval.stochastic ? "sampled actions" : "most likely actions");
-  std::fputs(format_eval_table(summarise_episodes(result.episodes, env.fleet_size)).c_str(),
-             stdout);
-  std::printf("results: %s\n", out_path.c_str());
+  if (result.resumed_at_iteration >= 0) {
+    std::printf("resumed at iteration %lld\n", static_cast<long long>(result.resumed_at_iteration));
+  }
+  print_result(result);
+  std::printf("results: %s\n", job.out_path.c_str());
   return kExitOk;
 }
 

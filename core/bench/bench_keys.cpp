@@ -13,6 +13,12 @@ void declare_bench_keys(config::Schema& schema) {
   schema.add(config::integer_key("bench.envs", 64, "environments",
                                  "Environments stepped together (bench env)")
                  .at_least(1));
+  schema.add(config::real_key("bench.train_seconds", 2.0, "s",
+                              "Training time per measurement (bench train)")
+                 .at_least(0.0));
+  schema.add(config::string_key("bench.algorithms", "",
+                                "Comma-separated algorithms to measure (bench train); empty: "
+                                "every registered one"));
 }
 
 BenchSettings bench_settings_from(const config::Config& config) {
@@ -20,6 +26,8 @@ BenchSettings bench_settings_from(const config::Config& config) {
   s.repeats = config.get_int("bench.repeats");
   s.env_steps = config.get_int("bench.env_steps");
   s.envs = config.get_int("bench.envs");
+  s.train_seconds = config.get_real("bench.train_seconds");
+  s.algorithms = config.get_string("bench.algorithms");
   return s;
 }
 

@@ -1,6 +1,8 @@
 // Keys of `uavmarl bench`: how long and how often each figure is measured.
 #pragma once
 
+#include <string>
+
 #include "core/config/config.h"
 #include "core/config/schema.h"
 
@@ -12,6 +14,8 @@ struct BenchSettings {
   int repeats = 5;
   int env_steps = 4000;
   int envs = 64;
+  double train_seconds = 2.0;
+  std::string algorithms;  // comma-separated; empty: all
 };
 
 BenchSettings bench_settings_from(const config::Config& config);

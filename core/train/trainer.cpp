@@ -2,135 +2,117 @@
 
 #include <chrono>
 #include <cmath>
-#include <deque>
-#include <limits>
+#include <cstdio>
 
-#include "core/io/appendable_table.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 
 namespace uavmarl {
 namespace {
 
-// RLlib smooths episode statistics over the last 100 episodes
-// (metrics_num_episodes_for_smoothing), so a curve row is defined even in an iteration
-// where no episode ended.
-constexpr size_t kSmoothingEpisodes = 100;
+// The losses a learner reports; once one is NaN or infinite the weights are ruined, so
+// training stops and the last checkpoint (written before the damage) is what remains.
+constexpr const char* kCheckedScalars[] = {"policy_loss", "value_loss", "entropy"};
 
-struct EpisodeWindow {
-  std::deque<EpisodeMetrics> episodes;
-  void add(const std::vector<EpisodeMetrics>& finished) {
-    for (const auto& m : finished) {
-      episodes.push_back(m);
-      if (episodes.size() > kSmoothingEpisodes) episodes.pop_front();
+std::string non_finite_scalar(const std::vector<std::string>& names,
+                              const std::vector<double>& values, int64_t iteration) {
+  for (size_t i = 0; i < names.size() && i < values.size(); ++i) {
+    for (const char* checked : kCheckedScalars) {
+      if (names[i] == checked && !std::isfinite(values[i])) {
+        return names[i] + " = " + std::to_string(values[i]) + " at iteration " +
+               std::to_string(iteration);
+      }
     }
   }
-  template <class Fn>
-  double mean(Fn value) const {
-    if (episodes.empty()) return std::numeric_limits<double>::quiet_NaN();
-    double sum = 0;
-    for (const auto& m : episodes) sum += value(m);
-    return sum / static_cast<double>(episodes.size());
-  }
-  double min_return() const {
-    double v = std::numeric_limits<double>::quiet_NaN();
-    for (const auto& m : episodes)
-      v = std::isnan(v) ? m.episode_return : std::min(v, m.episode_return);
-    return v;
-  }
-  double max_return() const {
-    double v = std::numeric_limits<double>::quiet_NaN();
-    for (const auto& m : episodes)
-      v = std::isnan(v) ? m.episode_return : std::max(v, m.episode_return);
-    return v;
-  }
-};
+  return {};
+}
 
-h5::Schema curve_schema(const std::vector<std::string>& scalars) {
-  using h5::ColumnType;
-  h5::Schema schema = {{"iteration", ColumnType::kInt64},
-                       {"env_steps", ColumnType::kInt64},
-                       {"agent_steps", ColumnType::kInt64},
-                       {"wall_s", ColumnType::kFloat64},
-                       {"episodes", ColumnType::kInt64}};
-  for (const char* name : {"episode_return_mean", "episode_return_min", "episode_return_max",
-                           "episode_len_mean", "success_rate", "mission_time_s_mean"}) {
-    schema.push_back({name, ColumnType::kFloat64});
-  }
-  for (const auto& name : scalars) schema.push_back({name, ColumnType::kFloat64});
-  schema.push_back({"samples_per_s", ColumnType::kFloat64});
-  return schema;
+std::vector<h5::Cell> curve_row(const TrainProgress& p, const IterationStats& stats,
+                                double iteration_s) {
+  std::vector<h5::Cell> row = {p.iterations,
+                               p.env_steps,
+                               p.agent_steps,
+                               p.wall_s,
+                               p.episodes,
+                               p.window.return_mean(),
+                               p.window.return_min(),
+                               p.window.return_max(),
+                               p.window.length_mean(),
+                               p.window.success_rate(),
+                               p.window.mission_time_s_mean()};
+  for (double v : stats.scalars) row.push_back(v);
+  row.push_back(static_cast<double>(stats.agent_steps) / std::max(iteration_s, 1e-9));
+  return row;
+}
+
+void report(const TrainProgress& p, const TrainLoopOptions& options, double session_s,
+            int64_t session_steps) {
+  const int64_t counted = p.counted(options.count_steps_by);
+  const double fraction = static_cast<double>(counted) / options.budget_steps;
+  const double rate = session_steps / std::max(session_s, 1e-9);
+  const double eta = rate > 0 ? (options.budget_steps - counted) / rate : NAN;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "train %s: iter %lld, %lld/%lld steps (%.0f%%), %.0f steps/s, return %.1f, "
+                "success %.2f, ETA %s",
+                options.algorithm.c_str(), static_cast<long long>(p.iterations),
+                static_cast<long long>(counted), static_cast<long long>(options.budget_steps),
+                100.0 * fraction, rate, p.window.return_mean(), p.window.success_rate(),
+                ProgressReporter::format_duration(eta).c_str());
+  options.progress->report(line);
 }
 
 }  // namespace
 
-TrainLoopResult run_training(Algorithm& algorithm, h5::File& file,
-                             const TrainLoopOptions& options) {
-  auto curve =
-      h5::AppendableTable::create(file, "train/curve", curve_schema(algorithm.scalar_names()));
-  TrainLoopResult result;
-  EpisodeWindow window;
-  int64_t episodes_total = 0;
-  const auto start = std::chrono::steady_clock::now();
-  auto counted = [&] {
-    return options.count_steps_by == StepCount::kEnvSteps ? result.env_steps : result.agent_steps;
-  };
-  while (counted() < options.budget_steps) {
-    if (options.stop && options.stop->load()) {
-      result.interrupted = true;
-      break;
-    }
-    const auto iteration_start = std::chrono::steady_clock::now();
-    const IterationStats stats = algorithm.train_iteration();
-    const double iteration_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - iteration_start).count();
-    ++result.iterations;
-    result.env_steps += stats.env_steps;
-    result.agent_steps += stats.agent_steps;
-    result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    episodes_total += static_cast<int64_t>(stats.episodes.size());
-    window.add(stats.episodes);
-    result.last_return_mean = window.mean([](const EpisodeMetrics& m) { return m.episode_return; });
-    result.last_success_rate =
-        window.mean([](const EpisodeMetrics& m) { return double(m.success); });
-
-    std::vector<h5::Cell> row = {result.iterations, result.env_steps, result.agent_steps,
-                                 result.wall_s, episodes_total};
-    row.push_back(result.last_return_mean);
-    row.push_back(window.min_return());
-    row.push_back(window.max_return());
-    row.push_back(window.mean([](const EpisodeMetrics& m) { return double(m.steps); }));
-    row.push_back(result.last_success_rate);
-    row.push_back(window.mean([](const EpisodeMetrics& m) { return m.mission_time_s; }));
-    for (double v : stats.scalars) row.push_back(v);
-    row.push_back(static_cast<double>(stats.agent_steps) / std::max(iteration_s, 1e-9));
-    curve.append(row);
-
-    if (options.progress) {
-      const double fraction = static_cast<double>(counted()) / options.budget_steps;
-      const double eta = fraction > 0 ? result.wall_s * (1 - fraction) / fraction : NAN;
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "train %s: iter %lld, %lld/%lld steps, %.0f steps/s, return %.1f, success "
-                    "%.2f, ETA %s",
-                    options.algorithm.c_str(), static_cast<long long>(result.iterations),
-                    static_cast<long long>(counted()), static_cast<long long>(options.budget_steps),
-                    counted() / std::max(result.wall_s, 1e-9), result.last_return_mean,
-                    result.last_success_rate, ProgressReporter::format_duration(eta).c_str());
-      options.progress->report(line);
-    }
-  }
-  return result;
+void TrainProgress::save(h5::Location group) const {
+  h5::write_int_attr(group, "iteration", iterations);
+  h5::write_int_attr(group, "env_steps", env_steps);
+  h5::write_int_attr(group, "agent_steps", agent_steps);
+  h5::write_int_attr(group, "episodes", episodes);
+  h5::write_double_attr(group, "wall_s", wall_s);
+  window.save(h5::require_group(group, "episode_window"));
 }
 
-void write_checkpoint(h5::File& file, const Algorithm& algorithm, const TrainLoopResult& counters) {
-  const h5::Group group = h5::create_group(file, "train/checkpoint");
-  algorithm.save(group);
-  h5::write_int_attr(group, "iteration", counters.iterations);
-  h5::write_int_attr(group, "env_steps", counters.env_steps);
-  h5::write_int_attr(group, "agent_steps", counters.agent_steps);
-  h5::write_double_attr(group, "wall_s", counters.wall_s);
-  h5::write_int_attr(group, "complete", counters.interrupted ? 0 : 1);
+void TrainProgress::load(h5::Location group) {
+  iterations = h5::read_int_attr(group, "iteration");
+  env_steps = h5::read_int_attr(group, "env_steps");
+  agent_steps = h5::read_int_attr(group, "agent_steps");
+  episodes = h5::read_int_attr(group, "episodes");
+  wall_s = h5::read_double_attr(group, "wall_s");
+  window.load(h5::open_group(group, "episode_window"));
+}
+
+TrainLoopResult run_training(Algorithm& algorithm, TrainCurve& curve, TrainProgress& progress,
+                             const TrainLoopOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const std::vector<std::string> scalar_names = algorithm.scalar_names();
+  const auto session_start = Clock::now();
+  const double wall_before_s = progress.wall_s;
+  const int64_t counted_before = progress.counted(options.count_steps_by);
+  while (progress.counted(options.count_steps_by) < options.budget_steps) {
+    if (options.stop && options.stop->load()) return {TrainLoopEnd::kInterrupted, {}};
+    const auto iteration_start = Clock::now();
+    const IterationStats stats = algorithm.train_iteration();
+    const auto now = Clock::now();
+    const double iteration_s = std::chrono::duration<double>(now - iteration_start).count();
+    const double session_s = std::chrono::duration<double>(now - session_start).count();
+    ++progress.iterations;
+    progress.env_steps += stats.env_steps;
+    progress.agent_steps += stats.agent_steps;
+    progress.episodes += static_cast<int64_t>(stats.episodes.size());
+    progress.wall_s = wall_before_s + session_s;
+    progress.window.add(stats.episodes);
+    curve.append(curve_row(progress, stats, iteration_s));
+
+    const std::string bad = non_finite_scalar(scalar_names, stats.scalars, progress.iterations);
+    if (!bad.empty()) return {TrainLoopEnd::kNonFinite, bad};
+    if (options.after_iteration) options.after_iteration(progress);
+    if (options.progress) {
+      report(progress, options, session_s,
+             progress.counted(options.count_steps_by) - counted_before);
+    }
+  }
+  return {TrainLoopEnd::kBudgetSpent, {}};
 }
 
 }  // namespace uavmarl

@@ -117,9 +117,8 @@ TEST(PpoTraining, InterruptKeepsTheCurveAndACheckpointAndExits130) {
   auto file = h5::File::open_read_only(dir.file("run.h5.partial"));
   const auto rows = h5::table_rows(file, "train/curve");
   EXPECT_GT(rows, 0u);
-  const auto group = h5::open_group(file, "train/checkpoint");
-  EXPECT_EQ(h5::read_int_attr(group, "iteration"), static_cast<int64_t>(rows));
-  EXPECT_EQ(h5::read_int_attr(group, "complete"), 0);
+  const auto loop = h5::open_group(file, "train/checkpoint/loop");
+  EXPECT_EQ(h5::read_int_attr(loop, "iteration"), static_cast<int64_t>(rows));
 }
 
 }  // namespace

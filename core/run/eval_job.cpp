@@ -1,0 +1,70 @@
+#include "core/run/eval_job.h"
+
+#include "core/config/run_keys.h"
+#include "core/env/env_keys.h"
+#include "core/exec/threads.h"
+#include "core/results/eval_writer.h"
+#include "core/results/run_metadata.h"
+#include "core/results/scenario_writer.h"
+#include "core/train/checkpoint_policy.h"
+
+namespace uavmarl {
+
+EvalJobResult run_eval_job(const EvalJob& job) {
+  const config::Config& config = *job.config;
+  const EnvConfig env = env_config_from(config);
+  const config::RunSettings run = config::run_settings_from(config);
+  const config::EvalSettings settings = config::eval_settings_from(config);
+  const auto scenario = Scenario::load(env);
+  EvalJobResult result;
+  result.fleet_size = env.fleet_size;
+  result.scenario_origin = scenario->origin();
+  LoadedCheckpoint trained;
+  PolicyFactory make_policy;
+  if (!job.checkpoint.empty()) {
+    trained = load_checkpoint(job.checkpoint, *job.registry, config.schema(), env, scenario);
+    result.policy = trained.algorithm;
+    make_policy = [&](const PolicyContext& c) {
+      return trained.trained->make_policy(c.stochastic);
+    };
+  } else {
+    const PolicyEntry& policy = job.registry->policy(settings.policy);
+    result.policy = policy.name;
+    make_policy = policy.make;
+  }
+  result.out_path = job.out_path.empty()
+                        ? std::filesystem::path(config::output_path(config, result.policy))
+                        : job.out_path;
+  // Claim the output first: a refused or unwritable path fails before any work.
+  h5::AtomicOutputFile out(result.out_path, job.existing);
+
+  EvaluationOptions options;
+  options.episodes = static_cast<int>(settings.episodes);
+  options.record = static_cast<int>(settings.record_episodes);
+  options.seed = static_cast<uint64_t>(run.seed);
+  options.stochastic = settings.stochastic;
+  options.stop = job.stop;
+  if (job.progress) {
+    options.on_progress = [&](int done, int total) {
+      job.progress->report("eval " + result.policy + ": " + std::to_string(done) + "/" +
+                               std::to_string(total) + " episodes",
+                           false);
+    };
+  }
+  result.eval =
+      run_with_threads(job.threads, [&] { return evaluate(env, scenario, make_policy, options); });
+  if (job.progress) job.progress->finish();
+  if (result.eval.interrupted) {
+    result.end = JobEnd::kInterrupted;
+    return result;  // OUT removes its partial file
+  }
+  write_run_metadata(out.file(), {job.command_line, config.to_ini(), result.policy,
+                                  static_cast<uint64_t>(run.seed), job.threads});
+  write_scenario(out.file(), *scenario);
+  write_eval(out.file(), result.eval,
+             {result.policy, job.checkpoint, settings.stochastic, env.fleet_size});
+  out.commit();
+  return result;
+}
+
+}  // namespace uavmarl
