@@ -43,6 +43,28 @@ struct StepResult {
   bool done() const { return terminated || truncated; }
 };
 
+// Everything of an Env that carries from one step to the next (checkpoints, see
+// vec_env_state.h). Not here, because each step rebuilds it before reading it: the
+// per-step rewards, the service permutation, waiting patients, pending tasks per depot,
+// the stayed flags, the relay's union-find parents, and the observation scratch. The
+// conflict stamps are represented by `stamp` alone: a step only asks whether a cell's
+// stamp equals the new, larger one, which no older stamp does, so importing zeroes the
+// cell stamps and counts (an Env that lived past the saved step would otherwise hold
+// stamps the coming steps reuse). The task log (recording) is not simulation state.
+struct EnvState {
+  Rng::State rng{};
+  int step = 0;  // t
+  int next_task_id = 0;
+  uint32_t stamp = 0;
+  StepResult last;
+  EpisodeMetrics metrics;
+  std::vector<Uav> uavs;              // fleet_size
+  std::vector<Task> tasks;            // active, creation order, at most max_active
+  std::vector<double> inventory;      // per clinic, units
+  std::vector<uint8_t> restock_open;  // per clinic
+  std::vector<Sighting> known;        // fleet_size x fleet_size
+};
+
 class Env {
  public:
   Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario);
@@ -79,6 +101,15 @@ class Env {
   }
   const EpisodeMetrics& metrics() const { return metrics_; }
   const Rng& rng() const { return rng_; }
+
+  // Checkpoints: the whole state between steps, and its restoration into an Env built
+  // with the same config and scenario; stepping it then gives what the exported Env
+  // would have. check_state throws std::invalid_argument naming what does not fit (a
+  // size, or a cell, index or id out of range); import_state checks first, so it leaves
+  // the Env unchanged when it throws.
+  EnvState export_state() const;
+  void check_state(const EnvState& state) const;
+  void import_state(const EnvState& state);
 
   // Recording: keeps a row per task created (allocates; off by default).
   void set_record_tasks(bool on) { record_tasks_ = on; }

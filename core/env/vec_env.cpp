@@ -3,6 +3,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 namespace uavmarl {
 
 VecEnv::VecEnv(const EnvConfig& config, std::shared_ptr<const Scenario> scenario, int num_envs,
@@ -55,6 +59,32 @@ void VecEnv::step_one(int k, std::span<const int8_t> actions) {
   finished_[k] = env.metrics();
   env.reset(episode_seed(k, episodes_started_[k]++));
   env.write_observations(obs);
+}
+
+void VecEnv::check_env_state(int k, const EnvState& state) const {
+  if (k < 0 || k >= num_envs()) {
+    throw std::invalid_argument("VecEnv::import_env_state: no environment " + std::to_string(k));
+  }
+  if (state.last.done()) {
+    throw std::invalid_argument("VecEnv::import_env_state: environment " + std::to_string(k) +
+                                "'s episode has ended, which a VecEnv never holds between steps");
+  }
+  envs_[k].check_state(state);
+}
+
+void VecEnv::import_env_state(int k, const EnvState& state, uint64_t episodes_started) {
+  check_env_state(k, state);
+  envs_[k].import_state(state);
+  episodes_started_[k] = episodes_started;
+  const size_t agent0 = static_cast<size_t>(k) * fleet_size_;
+  const size_t block = static_cast<size_t>(fleet_size_) * obs_size_;
+  envs_[k].write_observations({observations_.data() + agent0 * obs_size_, block});
+  std::fill_n(final_observations_.begin() + static_cast<std::ptrdiff_t>(agent0 * obs_size_), block,
+              0.0f);
+  std::fill_n(rewards_.begin() + static_cast<std::ptrdiff_t>(agent0), fleet_size_, 0.0f);
+  terminated_[k] = 0;
+  truncated_[k] = 0;
+  finished_[k] = EpisodeMetrics{};
 }
 
 }  // namespace uavmarl

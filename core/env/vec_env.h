@@ -42,6 +42,19 @@ class VecEnv {
   const EpisodeMetrics& finished_metrics(int k) const { return finished_[k]; }
   const Env& env(int k) const { return envs_[k]; }
   uint64_t episode_seed(int k, uint64_t episode) const { return derive_seed(seed_, k, episode); }
+  uint64_t seed() const { return seed_; }
+  // Episodes environment k has started (its next episode is seeded with this index).
+  uint64_t episodes_started(int k) const { return episodes_started_[k]; }
+
+  // Checkpoints (vec_env_state.h): restores environment k mid-episode and its episode
+  // counter, and rewrites its observations, so the next step() continues as the saved
+  // VecEnv would have. The last step's rewards, flags and final observations are not
+  // state (every step rewrites them before they are read) and are zeroed. Throws
+  // std::invalid_argument when STATE does not fit (Env::import_state) or its episode
+  // has ended (a VecEnv resets finished environments within the step); check_env_state
+  // throws the same without changing anything.
+  void check_env_state(int k, const EnvState& state) const;
+  void import_env_state(int k, const EnvState& state, uint64_t episodes_started);
 
  private:
   void step_one(int k, std::span<const int8_t> actions);

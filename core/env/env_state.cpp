@@ -1,0 +1,124 @@
+// Export and import of an Env's state between steps (checkpoints). What EnvState holds
+// and what it leaves out, and why, is listed in env.h.
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "core/env/env.h"
+
+namespace uavmarl {
+namespace {
+
+[[noreturn]] void reject(const std::string& what) {
+  throw std::invalid_argument("Env::import_state: " + what);
+}
+
+void check_size(const char* what, size_t got, size_t wanted) {
+  if (got != wanted) {
+    reject(std::string(what) + " has " + std::to_string(got) + " entries, expected " +
+           std::to_string(wanted));
+  }
+}
+
+void check_range(const std::string& what, int64_t value, int64_t low, int64_t high) {
+  if (value < low || value >= high) {
+    reject(what + " = " + std::to_string(value) + " is not in [" + std::to_string(low) + ", " +
+           std::to_string(high) + ")");
+  }
+}
+
+void check_cell(const std::string& what, Cell cell, const Scenario& scenario) {
+  check_range(what + ".x", cell.x, 0, scenario.width());
+  check_range(what + ".y", cell.y, 0, scenario.height());
+}
+
+}  // namespace
+
+EnvState Env::export_state() const {
+  EnvState state;
+  state.rng = rng_.state();
+  state.step = t_;
+  state.next_task_id = next_task_id_;
+  state.stamp = stamp_;
+  state.last = last_;
+  state.metrics = metrics_;
+  state.uavs = uavs_;
+  state.tasks.assign(tasks_.begin(), tasks_.end());
+  state.inventory = inventory_;
+  state.restock_open = restock_open_;
+  state.known = known_;
+  return state;
+}
+
+void Env::check_state(const EnvState& state) const {
+  // Every index the step uses to address a buffer is checked, so a damaged checkpoint
+  // cannot reach memory it should not.
+  const auto fleet = static_cast<size_t>(fleet_size_);
+  check_size("uavs", state.uavs.size(), fleet);
+  check_size("known", state.known.size(), fleet * fleet);
+  check_size("inventory", state.inventory.size(), inventory_.size());
+  check_size("restock_open", state.restock_open.size(), restock_open_.size());
+  if (state.tasks.size() > static_cast<size_t>(config_.max_active)) {
+    reject("tasks has " + std::to_string(state.tasks.size()) + " entries, more than max_active " +
+           std::to_string(config_.max_active));
+  }
+  check_range("step", state.step, 0, int64_t{config_.max_steps} + 1);
+  check_range("next_task_id", state.next_task_id, 0, int64_t{1} << 31);
+  if (std::all_of(state.rng.begin(), state.rng.end(), [](uint64_t w) { return w == 0; })) {
+    reject("the RNG state is all zeros, which xoshiro256** never reaches");
+  }
+  for (size_t i = 0; i < fleet; ++i) {
+    const std::string name = "uav " + std::to_string(i);
+    check_cell(name + " cell", state.uavs[i].cell, *scenario_);
+    check_range(name + " task_id", state.uavs[i].task_id, -1, state.next_task_id);
+  }
+  for (size_t k = 0; k < state.known.size(); ++k) {
+    check_cell("known[" + std::to_string(k) + "] cell", state.known[k].cell, *scenario_);
+  }
+  int previous_id = -1;
+  for (const Task& task : state.tasks) {
+    const std::string name = "task " + std::to_string(task.id);
+    check_range(name + " id", task.id, previous_id + 1, state.next_task_id);
+    previous_id = task.id;
+    check_range(name + " source_depot", task.source_depot, 0,
+                static_cast<int64_t>(scenario_->depots().size()));
+    check_range(name + " target_clinic", task.target_clinic, 0,
+                static_cast<int64_t>(inventory_.size()));
+    check_range(name + " urgency", static_cast<int>(task.urgency), 0, kUrgencyCount);
+    check_range(name + " holder", task.holder, -1, fleet_size_);
+  }
+}
+
+void Env::import_state(const EnvState& state) {
+  check_state(state);
+
+  rng_.set_state(state.rng);
+  t_ = state.step;
+  next_task_id_ = state.next_task_id;
+  stamp_ = state.stamp;
+  std::fill(cell_stamp_.begin(), cell_stamp_.end(), 0);
+  std::fill(cell_count_.begin(), cell_count_.end(), 0);
+  last_ = state.last;
+  metrics_ = state.metrics;
+  uavs_ = state.uavs;
+  tasks_.assign(state.tasks.begin(), state.tasks.end());  // within the reserved capacity
+  inventory_ = state.inventory;
+  restock_open_ = state.restock_open;
+  known_ = state.known;
+  count_pending_by_depot();
+  // A recording Env indexes its log by task id: give it a row per id so far, filled for
+  // the active tasks (what earlier tasks did is not part of the state).
+  task_log_.clear();
+  if (record_tasks_) {
+    task_log_.resize(next_task_id_);
+    for (int id = 0; id < next_task_id_; ++id) task_log_[id].id = id;
+    for (const Task& task : tasks_) {
+      task_log_[task.id] =
+          TaskRecord{task.id,      task.source_depot, task.target_clinic, task.urgency,
+                     task.restock, task.created_step, task.deadline_step, -1,
+                     -1,           task.holder};
+    }
+  }
+}
+
+}  // namespace uavmarl
