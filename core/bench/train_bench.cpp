@@ -50,7 +50,12 @@ std::vector<BenchRow> bench_train(const Registry& registry, const config::Config
     const EnvConfig env = env_config_from(config);
     const auto scenario = Scenario::load(env);
     const auto seed = static_cast<uint64_t>(config::run_settings_from(config).seed);
-    BenchRow row{"train", entry.name, env.fleet_size, options.threads, options.repeats};
+    BenchRow row;
+    row.suite = "train";
+    row.name = entry.name;
+    row.fleet_size = env.fleet_size;
+    row.threads = options.threads;
+    row.repeats = options.repeats;
     row.unit = "agent_steps/s";
     std::vector<double> samples;
     run_with_threads(options.threads, [&] {

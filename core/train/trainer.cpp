@@ -40,8 +40,9 @@ std::vector<h5::Cell> curve_row(const TrainProgress& p, const IterationStats& st
                                p.window.length_mean(),
                                p.window.success_rate(),
                                p.window.mission_time_s_mean()};
-  for (double v : stats.scalars) row.push_back(v);
-  row.push_back(static_cast<double>(stats.agent_steps) / std::max(iteration_s, 1e-9));
+  for (double v : stats.scalars) row.emplace_back(std::in_place_type<double>, v);
+  row.emplace_back(std::in_place_type<double>,
+                   static_cast<double>(stats.agent_steps) / std::max(iteration_s, 1e-9));
   return row;
 }
 

@@ -165,8 +165,8 @@ TEST(TrainCommand, RefusesToThrowAwayOrMisuseAnInterruptedRun) {
 
 TEST(TrainCommand, NonFiniteLossStopsAndKeepsTheLastGoodCheckpoint) {
   test::ScratchDir dir;
-  // A learning rate this large overflows the weights within a few updates.
-  const auto r = test::run_uavmarl("train " + kRun + " --ppo.lr 1e30 --out nan.h5", dir.path());
+  // A learning rate beyond float range turns the weights into inf and NaN at the first update.
+  const auto r = test::run_uavmarl("train " + kRun + " --ppo.lr 1e300 --out nan.h5", dir.path());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir.file("nan.h5")));
