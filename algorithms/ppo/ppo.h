@@ -1,26 +1,42 @@
 // PPO (algorithms.md, "PPO"), synchronous, as RLlib runs it: sample a fragment from every
-// logical environment with the current policy (one shared by all UAVs), GAE with
-// bootstrapping on truncation only, advantages standardised per batch, then num_epochs
+// logical environment with the current policy (one shared by all UAVs; rollout.h: GAE with
+// bootstrapping on truncation only), advantages standardised per batch, then num_epochs
 // passes of floor(samples / minibatch) shuffled minibatches over the clipped surrogate,
 // the clamped squared value error and the KL penalty, and after the iteration the KL
 // coefficient's adaptation. Every buffer is sized once in the constructor.
+//
+// Two registered variants run this same code over different networks (PolicyValueNet):
+//   ppo        separate actor and critic MLPs, keys ppo.*, hidden 256,256
+//   ppo-large  one trunk shared by actor and critic with a logits and a value head
+//              (RLlib's vf_share_layers: the trunk gets both heads' gradients, the value
+//              loss weighted by vf_loss_coeff), keys ppo_large.*, hidden 512,512,256.
+// ppo-large has its own section rather than reusing ppo.* so that a key means one thing
+// in a stored configuration; its keys have ppo's defaults but for the hidden sizes.
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
-#include "algorithms/ppo/actor_critic.h"
+#include "algorithms/common/policy_value_net.h"
+#include "algorithms/common/rollout.h"
 #include "algorithms/ppo/ppo_config.h"
 #include "core/algorithm.h"
 #include "core/env/vec_env.h"
 #include "core/nn/adam.h"
+#include "core/nn/categorical.h"
 #include "core/train/train_keys.h"
 
 namespace uavmarl {
 
+struct PpoVariant {
+  std::string section = "ppo";  // of its keys
+  bool shared_trunk = false;
+};
+
 class Ppo final : public Algorithm {
  public:
-  explicit Ppo(const TrainContext& context);
+  explicit Ppo(const TrainContext& context, const PpoVariant& variant = {});
 
   IterationStats train_iteration() override;
   std::vector<std::string> scalar_names() const override;
@@ -30,44 +46,25 @@ class Ppo final : public Algorithm {
   void load_sampler(h5::Location group) override;
   std::unique_ptr<Policy> make_policy(bool stochastic) const override;
 
-  int fragment_length() const { return fragment_; }
-  int64_t samples_per_iteration() const { return samples_; }
+  int fragment_length() const { return rollout_.fragment(); }
+  int64_t samples_per_iteration() const { return rollout_.samples(); }
 
  private:
-  void sample(IterationStats& stats);
-  void compute_advantages();
   void learn(IterationStats& stats);
   void learn_minibatch(std::span<const int> indices, double& policy_loss, double& value_loss,
                        double& entropy, double& kl);
-  size_t sample_index(int agent, int t) const { return static_cast<size_t>(agent) * fragment_ + t; }
 
   PpoConfig config_;
   TrainSettings train_;
   Rng rng_;  // action sampling and minibatch shuffles, in a fixed order
-  ActorCritic net_;
+  std::unique_ptr<PolicyValueNet> net_;
   nn::Adam<float> adam_;
   VecEnv envs_;
+  Rollout rollout_;
   double kl_coeff_;
-  int fragment_ = 0;  // steps per environment per iteration
-  int agents_ = 0;    // environments x fleet
   int obs_size_ = 0;
-  int64_t samples_ = 0;  // agents x fragment
 
-  // Rollout, agent-major: sample (agent a, step t) at a * fragment + t.
-  std::vector<float> obs_;
-  std::vector<int> actions_;
-  std::vector<float> logp_;
-  std::vector<float> old_logits_;
-  std::vector<float> values_;
-  std::vector<float> next_values_;
-  std::vector<float> rewards_;
-  std::vector<uint8_t> episode_end_;
-  std::vector<float> advantages_;
-  std::vector<float> targets_;
-  // Acting and minibatch scratch.
-  std::vector<int> step_actions_;
-  std::vector<int8_t> env_actions_;
-  nn::Categorical<float> acting_;
+  // Minibatch scratch.
   std::vector<int> order_;
   nn::Matrix<float> mb_obs_;
   nn::Matrix<float> mb_old_logits_;

@@ -1,10 +1,17 @@
 // PPO's keys (algorithms.md, "PPO"): RLlib's PPOConfig defaults; experiments/paper/ holds
 // the paper's overrides (lr 3e-4, hidden 512-256-128).
+//
+// Each PPO variant has its keys under its own section: `ppo.*` for `ppo`, `ppo_large.*`
+// for `ppo-large`, the same keys with the same defaults but for the hidden sizes (512,
+// 512, 256: the shared trunk). A key then means one thing in a result file's stored
+// configuration, and tuning one variant never changes another.
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "algorithms/common/hidden_sizes.h"
 #include "core/config/config.h"
 #include "core/config/schema.h"
 
@@ -28,9 +35,14 @@ struct PpoConfig {
   std::vector<int> hidden = {256, 256};  // tanh hidden layers of actor and critic
 };
 
+// The keys of the variant whose section is SECTION ("ppo", "ppo_large"); HIDDEN_DEFAULT
+// and HIDDEN_HELP describe its network.
+void declare_ppo_keys(config::Schema& schema, const std::string& section,
+                      const std::string& hidden_default, const std::string& hidden_help);
+PpoConfig ppo_config_from(const config::Config& config, const std::string& section);
+
+// `ppo`'s own keys: section "ppo", hidden 256,256.
 void declare_ppo_keys(config::Schema& schema);
 PpoConfig ppo_config_from(const config::Config& config);
-// "512,256,128" -> {512, 256, 128}; throws UsageError naming KEY on anything else.
-std::vector<int> parse_hidden_sizes(const std::string& text, const std::string& key);
 
 }  // namespace uavmarl

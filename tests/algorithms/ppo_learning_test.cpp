@@ -12,21 +12,19 @@
 #include "core/io/file.h"
 #include "core/io/group.h"
 #include "core/io/table_io.h"
+#include "tests/algorithms/tiny_world.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
 namespace {
 
-const std::string kTinyWorld = std::string("--config ") + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny_scenario.csv";
+using test::kTinyWorld;
 const std::string kTinyPpo =
     " --algo ppo --ppo.lr 1e-3 --ppo.hidden 64,64 --ppo.num_epochs 8 --ppo.train_batch_size 2000 "
     "--train.workers 4 --quiet --seed 5";
 
 double summary(const std::string& path, const std::string& attr) {
-  auto file = h5::File::open_read_only(path);
-  return h5::read_double_attr(h5::open_group(file, "eval/summary"), attr);
+  return test::eval_summary(path, attr);
 }
 
 TEST(PpoLearning, BeatsRandomClearlyOnTheTinyWorld) {
@@ -134,7 +132,13 @@ TEST(TrainCommand, BadInputExitsTwoAndLeavesNoFile) {
     std::string arguments;
     const char* expected;
   } cases[] = {
-      {"train --algo nope", "available algorithms are: ppo"},
+      {"train --algo nope", "available algorithms are: "},
+      {"train --algo ppo-large --ppo_large.minibatch_size 128 --ppo_large.train_batch_size 16 "
+       "--fleet 2",
+       "ppo_large.minibatch_size"},
+      {"train --algo ppo-large --ppo_large.hidden 0", "ppo_large.hidden"},
+      {"train --algo a2c --a2c.loss_reduction max", "a2c.loss_reduction"},
+      {"train --algo a2c --a2c.hidden ,", "a2c.hidden"},
       {"train --ppo.minibatch_size 128 --ppo.train_batch_size 16 --fleet 2", "ppo.minibatch_size"},
       {"train --ppo.hidden 64,x", "ppo.hidden"},
       {"train --ppo.lr -1", "ppo.lr"},

@@ -1,0 +1,32 @@
+// The policy a trained actor-critic hands out (Algorithm::make_policy): acts with a view of
+// the network's current weights and buffers of its own, so evaluation threads never share
+// buffers. Argmax over the logits, or a sample from them drawn from an Rng reseeded per
+// episode from the episode's seed and the algorithm's own stream tag.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "algorithms/common/policy_value_net.h"
+#include "core/nn/categorical.h"
+#include "core/policy.h"
+
+namespace uavmarl {
+
+class NetPolicy final : public Policy {
+ public:
+  NetPolicy(std::unique_ptr<PolicyValueNet> net, bool stochastic, uint64_t stream_tag);
+  void begin_episode(const Env& env, uint64_t episode_seed) override;
+  void act(const Env& env, std::span<const float> observations, std::span<int8_t> actions) override;
+
+ private:
+  std::unique_ptr<PolicyValueNet> net_;
+  nn::Categorical<float> distribution_;
+  std::vector<int> chosen_;
+  bool stochastic_;
+  uint64_t stream_tag_;
+  Rng rng_;
+};
+
+}  // namespace uavmarl

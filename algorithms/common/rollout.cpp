@@ -1,0 +1,97 @@
+#include "algorithms/common/rollout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "algorithms/common/gae.h"
+
+namespace uavmarl {
+
+Rollout::Rollout(int agents, int fragment, int observation_size)
+    : agents_(agents),
+      fragment_(fragment),
+      obs_size_(observation_size),
+      samples_(static_cast<int64_t>(agents) * fragment) {
+  const auto n = static_cast<size_t>(samples_);
+  obs_.resize(n * obs_size_);
+  actions_.resize(n);
+  logp_.resize(n);
+  logits_.resize(n * kActionCount);
+  values_.resize(n);
+  next_values_.resize(n);
+  rewards_.resize(n);
+  episode_end_.resize(n);
+  advantages_.resize(n);
+  targets_.resize(n);
+  step_actions_.resize(agents_);
+  env_actions_.resize(agents_);
+}
+
+void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats) {
+  const int fleet = envs.fleet_size();
+  for (int t = 0; t < fragment_; ++t) {
+    const nn::ConstMatrixMap<float> obs(envs.observations().data(), obs_size_, agents_);
+    const PolicyValue out = net.forward(obs);
+    acting_.set_logits(out.logits);
+    acting_.sample(rng, step_actions_);
+    for (int a = 0; a < agents_; ++a) {
+      const size_t k = index(a, t);
+      std::memcpy(&obs_[k * obs_size_], obs.col(a).data(), sizeof(float) * obs_size_);
+      std::memcpy(&logits_[k * kActionCount], out.logits.col(a).data(),
+                  sizeof(float) * kActionCount);
+      actions_[k] = step_actions_[a];
+      logp_[k] = acting_.log_probs()(step_actions_[a], a);
+      values_[k] = out.values(0, a);
+      if (t > 0 && !episode_end_[k - 1]) next_values_[k - 1] = out.values(0, a);
+      env_actions_[a] = static_cast<int8_t>(step_actions_[a]);
+    }
+    envs.step(env_actions_);
+    for (int e = 0; e < envs.num_envs(); ++e) {
+      const bool ended = envs.terminated()[e] || envs.truncated()[e];
+      if (ended) stats.episodes.push_back(envs.finished_metrics(e));
+      if (envs.truncated()[e]) {  // time-out: bootstrap from the final observation
+        const nn::ConstMatrixMap<float> final_obs(
+            envs.final_observations().data() + static_cast<size_t>(e) * fleet * obs_size_,
+            obs_size_, fleet);
+        const auto final_values = net.forward_values(final_obs);
+        for (int i = 0; i < fleet; ++i) next_values_[index(e * fleet + i, t)] = final_values(0, i);
+      }
+      for (int i = 0; i < fleet; ++i) {
+        const size_t k = index(e * fleet + i, t);
+        rewards_[k] = envs.rewards()[e * fleet + i];
+        episode_end_[k] = ended;
+        if (envs.terminated()[e]) next_values_[k] = 0.0f;
+      }
+    }
+  }
+  // The fragment's last step, cut mid-episode: bootstrap from the current observation.
+  const nn::ConstMatrixMap<float> obs(envs.observations().data(), obs_size_, agents_);
+  const auto values = net.forward_values(obs);
+  for (int a = 0; a < agents_; ++a) {
+    const size_t k = index(a, fragment_ - 1);
+    if (!episode_end_[k]) next_values_[k] = values(0, a);
+  }
+  stats.env_steps += static_cast<int64_t>(fragment_) * envs.num_envs();
+  stats.agent_steps += samples_;
+}
+
+void Rollout::compute_gae(double gamma, double lambda) {
+  for (int a = 0; a < agents_; ++a) {
+    const size_t first = index(a, 0);
+    const auto span = [&](auto& v) { return std::span(v).subspan(first, fragment_); };
+    uavmarl::compute_gae(span(rewards_), span(values_), span(next_values_), span(episode_end_),
+                         gamma, lambda, span(advantages_), span(targets_));
+  }
+}
+
+void Rollout::standardize_advantages() {
+  double sum = 0.0, squares = 0.0;
+  for (float a : advantages_) sum += a;
+  const double mean = sum / samples_;
+  for (float a : advantages_) squares += (a - mean) * (a - mean);
+  const double scale = 1.0 / std::max(1e-4, std::sqrt(squares / samples_));
+  for (float& a : advantages_) a = static_cast<float>((a - mean) * scale);
+}
+
+}  // namespace uavmarl

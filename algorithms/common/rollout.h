@@ -1,0 +1,82 @@
+// The synchronous samplers' rollout (PPO, A2C; algorithms.md "Shared"): FRAGMENT steps of
+// every agent of a VecEnv with the current policy, one shared by all UAVs, then GAE per
+// agent. The critic's value of the state after each step gives the bootstrap: of the final
+// observation where the episode was truncated (time-out), 0 where it terminated, of the
+// next observation otherwise, the fragment's last step (cut mid-episode) included.
+//
+// Samples are agent-major, (agent a, step t) at a * fragment + t, so each agent's steps are
+// contiguous for GAE and the observations form one observation_size x samples column-major
+// matrix a network can read without a copy. Every buffer is sized once, in the constructor.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "algorithms/common/policy_value_net.h"
+#include "core/algorithm.h"
+#include "core/env/vec_env.h"
+#include "core/nn/categorical.h"
+
+namespace uavmarl {
+
+class Rollout {
+ public:
+  Rollout(int agents, int fragment, int observation_size);
+
+  // Steps ENVS FRAGMENT times with NET's policy, drawing every agent's action from RNG in
+  // agent order at each step; adds the finished episodes and the steps taken to STATS.
+  void collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats);
+  // advantages() and value_targets() from the rewards and values (compute_gae).
+  void compute_gae(double gamma, double lambda);
+  // (A - mean) / max(1e-4, std) over the batch (PPO).
+  void standardize_advantages();
+
+  int agents() const { return agents_; }
+  int fragment() const { return fragment_; }
+  int observation_size() const { return obs_size_; }
+  int64_t samples() const { return samples_; }
+  size_t index(int agent, int t) const { return static_cast<size_t>(agent) * fragment_ + t; }
+
+  // observation_size x samples.
+  nn::ConstMatrixMap<float> observations() const {
+    return nn::ConstMatrixMap<float>(obs_.data(), obs_size_, samples_);
+  }
+  std::span<const float> observation(size_t k) const {
+    return std::span(obs_).subspan(k * obs_size_, obs_size_);
+  }
+  // 5 x samples: the logits the actions were drawn from.
+  nn::ConstMatrixMap<float> logits() const {
+    return nn::ConstMatrixMap<float>(logits_.data(), kActionCount, samples_);
+  }
+  std::span<const int> actions() const { return actions_; }
+  std::span<const float> log_probs() const { return logp_; }
+  std::span<const float> values() const { return values_; }
+  std::span<const float> next_values() const { return next_values_; }
+  std::span<const float> rewards() const { return rewards_; }
+  std::span<const uint8_t> episode_end() const { return episode_end_; }
+  std::span<const float> advantages() const { return advantages_; }
+  std::span<const float> value_targets() const { return targets_; }
+
+ private:
+  int agents_;
+  int fragment_;
+  int obs_size_;
+  int64_t samples_;
+  std::vector<float> obs_;
+  std::vector<int> actions_;
+  std::vector<float> logp_;
+  std::vector<float> logits_;
+  std::vector<float> values_;
+  std::vector<float> next_values_;
+  std::vector<float> rewards_;
+  std::vector<uint8_t> episode_end_;
+  std::vector<float> advantages_;
+  std::vector<float> targets_;
+  // Acting scratch.
+  std::vector<int> step_actions_;
+  std::vector<int8_t> env_actions_;
+  nn::Categorical<float> acting_;
+};
+
+}  // namespace uavmarl

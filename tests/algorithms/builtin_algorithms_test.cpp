@@ -1,0 +1,62 @@
+// The built-in algorithms are registered under the names the spec gives them, `uavmarl
+// list` shows them, and their keys default to the values of algorithms.md (RLlib's).
+#include <gtest/gtest.h>
+
+#include "algorithms/a2c/a2c_config.h"
+#include "algorithms/ppo/ppo_config.h"
+#include "algorithms/register_builtin.h"
+#include "tests/support/run_command.h"
+
+namespace uavmarl {
+namespace {
+
+config::Config builtin_defaults() {
+  Registry registry;
+  register_builtin_algorithms(registry);
+  config::Schema schema;
+  for (const AlgorithmEntry* entry : registry.algorithms()) entry->declare_keys(schema);
+  return config::Config(schema);
+}
+
+TEST(BuiltinAlgorithms, AreRegisteredAndListed) {
+  Registry registry;
+  register_builtin_algorithms(registry);
+  for (const char* name : {"ppo", "ppo-large", "a2c"}) EXPECT_TRUE(registry.has_algorithm(name));
+  const auto list = test::run_uavmarl("list");
+  ASSERT_EQ(list.exit_code, 0) << list.output;
+  for (const char* line : {"\n  ppo ", "\n  ppo-large ", "\n  a2c "})
+    EXPECT_NE(list.output.find(line), std::string::npos) << line << "\n" << list.output;
+}
+
+TEST(BuiltinAlgorithms, PpoLargeHasPposDefaultsButItsOwnTrunk) {
+  const config::Config config = builtin_defaults();
+  const PpoConfig ppo = ppo_config_from(config, "ppo");
+  const PpoConfig large = ppo_config_from(config, "ppo_large");
+  EXPECT_EQ(ppo.hidden, (std::vector<int>{256, 256}));
+  EXPECT_EQ(large.hidden, (std::vector<int>{512, 512, 256}));
+  EXPECT_EQ(large.lr, 5e-5);
+  EXPECT_EQ(large.train_batch_size, 4000);
+  EXPECT_EQ(large.minibatch_size, 128);
+  EXPECT_EQ(large.num_epochs, 30);
+  EXPECT_EQ(large.clip_param, 0.3);
+  EXPECT_EQ(large.vf_clip_param, 10.0);
+  EXPECT_EQ(large.vf_loss_coeff, 1.0);
+  EXPECT_EQ(large.kl_coeff, 0.2);
+  EXPECT_EQ(large.lambda, 1.0);
+}
+
+TEST(BuiltinAlgorithms, A2cDefaultsAreRllibs) {
+  const A2cConfig a2c = a2c_config_from(builtin_defaults());
+  EXPECT_EQ(a2c.lr, 1e-4);
+  EXPECT_EQ(a2c.gamma, 0.99);
+  EXPECT_EQ(a2c.lambda, 1.0);
+  EXPECT_EQ(a2c.rollout_fragment_length, 20);
+  EXPECT_EQ(a2c.entropy_coeff, 0.01);
+  EXPECT_EQ(a2c.vf_loss_coeff, 0.5);
+  EXPECT_EQ(a2c.grad_clip, 40.0);
+  EXPECT_EQ(a2c.hidden, (std::vector<int>{256, 256}));
+  EXPECT_EQ(a2c.loss_reduction, LossReduction::kSum);
+}
+
+}  // namespace
+}  // namespace uavmarl

@@ -1,0 +1,50 @@
+// ppo-large (one trunk shared by actor and critic) learns the tiny world: after 120,000
+// environment steps its greedy-action evaluation must beat the random policy by a wide
+// margin in both return and success, and `eval --checkpoint` rebuilds its network from
+// the file.
+//
+// Settings: PPO's learning-test settings (ppo_learning_test.cpp: lr 1e-3, a 64-64
+// network, 8 epochs, batches of 2000 steps, 4 workers) under ppo_large.*, plus
+// vf_loss_coeff 0.01, as RLlib's own CartPole example with shared layers: RLlib warns
+// that vf_loss_coeff must be tuned when the layers are shared. With returns in the
+// hundreds the value error at weight 1.0 pulls the trunk's features away from the
+// policy: seeds 1-7 then reach 0-100% success after 200,000 steps, against 96-100%
+// after 120,000 steps at 0.01.
+#include <gtest/gtest.h>
+
+#include "core/io/table_io.h"
+#include "tests/algorithms/tiny_world.h"
+
+namespace uavmarl {
+namespace {
+
+const std::string kTinyPpoLarge =
+    "--algo ppo-large --ppo_large.lr 1e-3 --ppo_large.hidden 64,64 --ppo_large.num_epochs 8 "
+    "--ppo_large.train_batch_size 2000 --ppo_large.vf_loss_coeff 0.01 --train.workers 4";
+
+TEST(PpoLargeLearning, BeatsRandomClearlyOnTheTinyWorld) {
+  test::ScratchDir dir;
+  const auto v = test::train_versus_random(dir, kTinyPpoLarge + " --train.env_steps 120000");
+  // Margins as PPO's: at least 300 more return and 50 points more success than random.
+  EXPECT_GT(v.learned_return, v.random_return + 300.0)
+      << v.learned_return << " vs " << v.random_return;
+  EXPECT_GT(v.learned_success, v.random_success + 0.5)
+      << v.learned_success << " vs " << v.random_success;
+
+  auto file = h5::File::open_read_only(dir.file("learned.h5"));
+  EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "ppo-large");
+  EXPECT_EQ(h5::table_rows(file, "train/curve"), 60u);  // 120000 / 2000 per iteration
+  // One trunk and two heads, sized by ppo_large.hidden; no separate actor or critic.
+  for (const char* tensor : {"trunk/0/weight", "trunk/1/weight", "logits/weight", "value/weight"})
+    EXPECT_TRUE(h5::exists(file, std::string("train/checkpoint/parameters/") + tensor)) << tensor;
+  EXPECT_FALSE(h5::exists(file, "train/checkpoint/parameters/actor"));
+
+  const auto again = test::run_uavmarl("eval --checkpoint learned.h5 " + test::kTinyWorld +
+                                           " --episodes 200 --seed 5 --quiet --out again.h5",
+                                       dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(test::eval_summary(dir.file("again.h5"), "episode_return_mean"), v.learned_return);
+}
+
+}  // namespace
+}  // namespace uavmarl

@@ -1,0 +1,97 @@
+// ppo-large's network: one trunk under a logits and a value head. The trunk must receive
+// both heads' gradients (RLlib's vf_share_layers), checked against finite differences of
+// a loss that depends on both outputs; the tensors are named as checkpoints store them;
+// an acting copy shares the weights.
+#include "algorithms/common/shared_trunk_net.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/env/env.h"
+#include "core/env/rng.h"
+#include "core/nn/init.h"
+
+namespace uavmarl {
+namespace {
+
+constexpr int kObs = 6, kBatch = 4;
+
+nn::Matrix<float> random_matrix(nn::Index rows, nn::Index cols, uint64_t seed) {
+  Rng rng(seed);
+  nn::Matrix<float> m(rows, cols);
+  nn::fill_normal<float>(rng, m);
+  return m;
+}
+
+TEST(SharedTrunkNet, NamesTrunkAndHeadTensors) {
+  SharedTrunkActorCritic net(kObs, {16, 8}, 1);
+  std::vector<std::string> names;
+  for (size_t i = 0; i < net.params().size(); ++i) names.push_back(net.params()[i].name);
+  EXPECT_EQ(names, (std::vector<std::string>{"trunk/0/weight", "trunk/0/bias", "trunk/1/weight",
+                                             "trunk/1/bias", "logits/weight", "logits/bias",
+                                             "value/weight", "value/bias"}));
+  EXPECT_EQ(net.params().find("logits/weight")->value.cols(), 8);  // on the last hidden layer
+}
+
+TEST(SharedTrunkNet, TrunkGetsBothHeadsGradients) {
+  SharedTrunkActorCritic net(kObs, {16, 8}, 2);
+  const nn::Matrix<float> obs = random_matrix(kObs, kBatch, 3);
+  // L = sum(G_logits .* logits) + sum(G_value .* values): dL/dlogits = G_logits, ...
+  const nn::Matrix<float> logits_grad = random_matrix(kActionCount, kBatch, 4);
+  const nn::Matrix<float> value_grad = random_matrix(1, kBatch, 5);
+  const auto loss = [&] {
+    const PolicyValue out = net.forward(obs);
+    return static_cast<double>(
+        (out.logits.cast<double>().array() * logits_grad.cast<double>().array()).sum() +
+        (out.values.cast<double>().array() * value_grad.cast<double>().array()).sum());
+  };
+  net.params().zero_grad();
+  net.forward(obs);
+  net.backward(logits_grad, value_grad);
+  constexpr float kStep = 1e-2f;  // float: a wide step, a loose tolerance
+  for (size_t i = 0; i < net.params().size(); ++i) {
+    auto& p = net.params()[i];
+    Eigen::MatrixXd numeric(p.value.rows(), p.value.cols());
+    for (nn::Index k = 0; k < p.value.size(); ++k) {
+      const float saved = p.value(k);
+      p.value(k) = saved + kStep;
+      const double up = loss();
+      p.value(k) = saved - kStep;
+      const double down = loss();
+      p.value(k) = saved;
+      numeric(k) = (up - down) / (2.0 * kStep);
+    }
+    const Eigen::MatrixXd analytic = p.grad.cast<double>();
+    ASSERT_GT(numeric.norm(), 1e-3) << p.name;
+    EXPECT_LT((analytic - numeric).norm() / (analytic.norm() + numeric.norm()), 1e-2) << p.name;
+  }
+}
+
+TEST(SharedTrunkNet, ValueGradientAloneReachesTheTrunkButNotTheLogitsHead) {
+  SharedTrunkActorCritic net(kObs, {16, 8}, 6);
+  const nn::Matrix<float> obs = random_matrix(kObs, kBatch, 7);
+  net.params().zero_grad();
+  net.forward(obs);
+  net.backward(nn::Matrix<float>::Zero(kActionCount, kBatch), random_matrix(1, kBatch, 8));
+  EXPECT_GT(net.params().find("trunk/0/weight")->grad.norm(), 0.0f);
+  EXPECT_EQ(net.params().find("logits/weight")->grad.norm(), 0.0f);
+  EXPECT_GT(net.params().find("value/weight")->grad.norm(), 0.0f);
+}
+
+TEST(SharedTrunkNet, AnActingCopySharesTheWeights) {
+  SharedTrunkActorCritic net(kObs, {16, 8}, 9);
+  const auto copy = net.share_parameters();
+  const nn::Matrix<float> obs = random_matrix(kObs, kBatch, 10);
+  const nn::Matrix<float> logits = net.forward(obs).logits;
+  const nn::Matrix<float> values = net.forward_values(obs);
+  EXPECT_EQ(nn::Matrix<float>(copy->forward_logits(obs)), logits);
+  EXPECT_EQ(nn::Matrix<float>(copy->forward_values(obs)), values);
+  net.params().find("logits/bias")->value.array() += 1.0f;  // visible through the copy
+  const nn::Matrix<float> shifted = logits.array() + 1.0f;
+  EXPECT_TRUE(nn::Matrix<float>(copy->forward_logits(obs)).isApprox(shifted, 1e-5f));
+}
+
+}  // namespace
+}  // namespace uavmarl

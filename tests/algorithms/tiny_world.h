@@ -1,0 +1,55 @@
+// The learning tests' world (tests/algorithms/data: 10 x 10 cells, 2 UAVs, 1 depot, 2
+// clinics, 5 deliveries to finish) and what they read back from result files. Random play
+// earns about -290 there and never succeeds; greedy earns about +290 with 100% success.
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "core/io/attribute.h"
+#include "core/io/file.h"
+#include "core/io/group.h"
+#include "tests/support/run_command.h"
+
+namespace uavmarl::test {
+
+inline const std::string kTinyWorld =
+    std::string("--config ") + UAVMARL_SOURCE_DIR + "/tests/algorithms/data/tiny.ini --scenario " +
+    UAVMARL_SOURCE_DIR + "/tests/algorithms/data/tiny_scenario.csv";
+
+// An attribute of /eval/summary of the result file PATH.
+inline double eval_summary(const std::string& path, const std::string& attr) {
+  auto file = h5::File::open_read_only(path);
+  return h5::read_double_attr(h5::open_group(file, "eval/summary"), attr);
+}
+
+struct VersusRandom {
+  double learned_return = 0, random_return = 0;
+  double learned_success = 0, random_success = 0;
+};
+
+// `uavmarl train` with TRAIN_ARGUMENTS on the tiny world into DIR/learned.h5, its final
+// evaluation over 200 episodes, and the random policy's over the same 200 episodes
+// (seed 5). A failed command fails the test and returns NaNs.
+inline VersusRandom train_versus_random(const ScratchDir& dir, const std::string& train_arguments) {
+  VersusRandom v;
+  const auto trained = run_uavmarl("train " + kTinyWorld + " " + train_arguments +
+                                       " --episodes 200 --seed 5 --quiet --out learned.h5",
+                                   dir.path());
+  const auto random = run_uavmarl(
+      "eval " + kTinyWorld + " --policy random --episodes 200 --seed 5 --quiet --out random.h5",
+      dir.path());
+  EXPECT_EQ(trained.exit_code, 0) << trained.output;
+  EXPECT_EQ(random.exit_code, 0) << random.output;
+  if (trained.exit_code != 0 || random.exit_code != 0) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan, nan};
+  }
+  v.learned_return = eval_summary(dir.file("learned.h5"), "episode_return_mean");
+  v.random_return = eval_summary(dir.file("random.h5"), "episode_return_mean");
+  v.learned_success = eval_summary(dir.file("learned.h5"), "success_mean");
+  v.random_success = eval_summary(dir.file("random.h5"), "success_mean");
+  return v;
+}
+
+}  // namespace uavmarl::test
