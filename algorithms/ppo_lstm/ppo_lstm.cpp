@@ -1,0 +1,325 @@
+#include "algorithms/ppo_lstm/ppo_lstm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "algorithms/common/gae.h"
+#include "algorithms/ppo/ppo_loss.h"
+#include "algorithms/ppo_lstm/lstm_policy.h"
+#include "core/env/vec_env_state.h"
+#include "core/error.h"
+#include "core/io/array.h"
+#include "core/io/attribute.h"
+#include "core/io/group.h"
+#include "core/nn/grad_clip.h"
+#include "core/nn/parameter_io.h"
+#include "core/registry.h"
+
+namespace uavmarl {
+namespace {
+
+constexpr uint64_t kInitStream = 1, kSampleStream = 2, kEnvStream = 3;
+
+// RLlib's rollout_fragment_length "auto", as ppo.cpp computes it (copied: it is private
+// there).
+int fragment_for(const PpoConfig& c, const TrainSettings& t, int fleet) {
+  if (c.rollout_fragment_length > 0) return c.rollout_fragment_length;
+  const int64_t per_env = t.count_steps_by == StepCount::kEnvSteps
+                              ? c.train_batch_size / t.envs()
+                              : c.train_batch_size / (static_cast<int64_t>(t.envs()) * fleet);
+  return static_cast<int>(std::max<int64_t>(1, per_env));
+}
+
+void write_state(h5::Location group, const char* name, const nn::Matrix<float>& state) {
+  // Column a is agent a's state: row-major [agents, cell] is the same memory.
+  h5::write_array<float>(group, name, state.data(),
+                         {static_cast<hsize_t>(state.cols()), static_cast<hsize_t>(state.rows())});
+}
+
+h5::Array<float> read_state(h5::Location group, const char* name, const nn::Matrix<float>& like) {
+  auto array = h5::read_array<float>(group, name);
+  const std::vector<hsize_t> want = {static_cast<hsize_t>(like.cols()),
+                                     static_cast<hsize_t>(like.rows())};
+  if (array.dims != want) {
+    std::string found;
+    for (hsize_t d : array.dims) found += (found.empty() ? "" : ", ") + std::to_string(d);
+    throw UsageError(std::string("sampler state ") + name + " is [" + found +
+                     "]; this configuration needs [" + std::to_string(want[0]) + ", " +
+                     std::to_string(want[1]) + "] (agents = environments x fleet, " +
+                     "ppo_lstm.cell_size)");
+  }
+  return array;
+}
+
+}  // namespace
+
+PpoLstm::PpoLstm(const TrainContext& context)
+    : config_(ppo_lstm_config_from(context.config)),
+      train_(train_settings_from(context.config)),
+      rng_(derive_seed(context.seed, kSampleStream)),
+      net_(Env::observation_size(context.env), config_.ppo.hidden, config_.cell_size,
+           derive_seed(context.seed, kInitStream)),
+      adam_(net_.params),
+      envs_(context.env, context.scenario, train_.envs(), derive_seed(context.seed, kEnvStream)),
+      kl_coeff_(config_.ppo.kl_coeff),
+      chunker_(0, 0, 1) {
+  const PpoConfig& ppo = config_.ppo;
+  fragment_ = fragment_for(ppo, train_, context.env.fleet_size);
+  agents_ = envs_.agents();
+  obs_size_ = envs_.observation_size();
+  cell_ = config_.cell_size;
+  samples_ = static_cast<int64_t>(agents_) * fragment_;
+  if (samples_ < ppo.minibatch_size) {
+    throw UsageError("ppo.minibatch_size = " + std::to_string(ppo.minibatch_size) +
+                     " is larger than an iteration's " + std::to_string(samples_) +
+                     " samples (ppo.train_batch_size, train.workers x train.envs_per_worker, "
+                     "fleet.size); allowed: at most " +
+                     std::to_string(samples_));
+  }
+  // At least agents x ceil(fragment / max_seq_len) >= minibatch / max_seq_len chunks.
+  chunks_per_minibatch_ = std::max(1, ppo.minibatch_size / config_.max_seq_len);
+  const auto n = static_cast<size_t>(samples_);
+  obs_.resize(n * obs_size_);
+  actions_.resize(n);
+  logp_.resize(n);
+  old_logits_.resize(n * kActionCount);
+  values_.resize(n);
+  next_values_.resize(n);
+  rewards_.resize(n);
+  episode_end_.resize(n);
+  advantages_.resize(n);
+  targets_.resize(n);
+  chunker_ = SequenceChunker(agents_, fragment_, config_.max_seq_len);
+  chunk_h0_.setZero(cell_, chunker_.capacity());
+  chunk_c0_.setZero(cell_, chunker_.capacity());
+  h_.setZero(cell_, agents_);
+  c_.setZero(cell_, agents_);
+  probe_h_.setZero(cell_, agents_);
+  probe_c_.setZero(cell_, agents_);
+  step_actions_.resize(agents_);
+  env_actions_.resize(agents_);
+  order_.resize(n);
+  batch_.resize(obs_size_, cell_, config_.max_seq_len, chunks_per_minibatch_);
+  envs_.reset();
+}
+
+std::vector<std::string> PpoLstm::scalar_names() const {
+  return {"policy_loss", "value_loss", "entropy", "kl", "learning_rate", "kl_coeff"};
+}
+
+IterationStats PpoLstm::train_iteration() {
+  IterationStats stats;
+  collect(stats);
+  learn(stats);
+  return stats;
+}
+
+void PpoLstm::collect(IterationStats& stats) {
+  sample(stats);
+  compute_advantages();
+}
+
+std::span<const float> PpoLstm::chunk_h0(int k) const {
+  return {chunk_h0_.col(k).data(), static_cast<size_t>(cell_)};
+}
+std::span<const float> PpoLstm::chunk_c0(int k) const {
+  return {chunk_c0_.col(k).data(), static_cast<size_t>(cell_)};
+}
+
+void PpoLstm::sample(IterationStats& stats) {
+  const int fleet = envs_.fleet_size();
+  chunker_.begin_rollout();
+  for (int t = 0; t < fragment_; ++t) {
+    for (int a = 0; a < agents_; ++a) {
+      const int chunk = chunker_.add_step(a);
+      if (chunk < 0) continue;
+      chunk_h0_.col(chunk) = h_.col(a);  // the state this step starts from
+      chunk_c0_.col(chunk) = c_.col(a);
+    }
+    const nn::ConstMatrixMap<float> obs(envs_.observations().data(), obs_size_, agents_);
+    net_.lstm.step(net_.trunk.forward(obs), h_, c_, h_, c_);
+    const auto logits = net_.logits.forward(h_);
+    acting_.set_logits(logits);
+    acting_.sample(rng_, step_actions_);
+    const auto values = net_.value.forward(h_);
+    for (int a = 0; a < agents_; ++a) {
+      const size_t k = sample_index(a, t);
+      std::memcpy(&obs_[k * obs_size_], obs.col(a).data(), sizeof(float) * obs_size_);
+      std::memcpy(&old_logits_[k * kActionCount], logits.col(a).data(),
+                  sizeof(float) * kActionCount);
+      actions_[k] = step_actions_[a];
+      logp_[k] = acting_.log_probs()(step_actions_[a], a);
+      values_[k] = values(0, a);
+      if (t > 0 && !episode_end_[k - 1]) next_values_[k - 1] = values(0, a);
+      env_actions_[a] = static_cast<int8_t>(step_actions_[a]);
+    }
+    envs_.step(env_actions_);
+    for (int e = 0; e < envs_.num_envs(); ++e) {
+      const bool ended = envs_.terminated()[e] || envs_.truncated()[e];
+      if (ended) stats.episodes.push_back(envs_.finished_metrics(e));
+      if (envs_.truncated()[e]) {  // time-out: bootstrap from the final observation
+        const auto final_obs = envs_.final_observations().subspan(
+            static_cast<size_t>(e) * fleet * obs_size_, static_cast<size_t>(fleet) * obs_size_);
+        bootstrap_values(final_obs, e * fleet, fleet, t, false);
+      }
+      for (int i = 0; i < fleet; ++i) {
+        const int a = e * fleet + i;
+        const size_t k = sample_index(a, t);
+        rewards_[k] = envs_.rewards()[a];
+        episode_end_[k] = ended;
+        if (envs_.terminated()[e]) next_values_[k] = 0.0f;
+        if (!ended) continue;
+        chunker_.end_episode(a);  // each UAV starts its next episode from a zero state
+        h_.col(a).setZero();
+        c_.col(a).setZero();
+      }
+    }
+  }
+  // The fragment's last step, cut mid-episode: bootstrap from the current observation.
+  bootstrap_values(envs_.observations(), 0, agents_, fragment_ - 1, true);
+  stats.env_steps = static_cast<int64_t>(fragment_) * envs_.num_envs();
+  stats.agent_steps = samples_;
+}
+
+// The critic's value of OBSERVATIONS (COUNT agents from FIRST_AGENT) with each agent's
+// state advanced through them, into next_values_ at STEP; h_ and c_ stay as they are.
+void PpoLstm::bootstrap_values(std::span<const float> observations, int first_agent, int count,
+                               int step, bool skip_finished) {
+  const nn::ConstMatrixMap<float> obs(observations.data(), obs_size_, count);
+  net_.lstm.step(net_.trunk.forward(obs), h_.middleCols(first_agent, count),
+                 c_.middleCols(first_agent, count), probe_h_.leftCols(count),
+                 probe_c_.leftCols(count));
+  const auto values = net_.value.forward(probe_h_.leftCols(count));
+  for (int i = 0; i < count; ++i) {
+    const size_t k = sample_index(first_agent + i, step);
+    if (skip_finished && episode_end_[k]) continue;
+    next_values_[k] = values(0, i);
+  }
+}
+
+void PpoLstm::compute_advantages() {
+  for (int a = 0; a < agents_; ++a) {
+    const size_t first = sample_index(a, 0);
+    const auto span = [&](auto& v) { return std::span(v).subspan(first, fragment_); };
+    compute_gae(span(rewards_), span(values_), span(next_values_), span(episode_end_),
+                config_.ppo.gamma, config_.ppo.lambda, span(advantages_), span(targets_));
+  }
+  double sum = 0.0, squares = 0.0;
+  for (float a : advantages_) sum += a;
+  const double mean = sum / samples_;
+  for (float a : advantages_) squares += (a - mean) * (a - mean);
+  const double scale = 1.0 / std::max(1e-4, std::sqrt(squares / samples_));
+  for (float& a : advantages_) a = static_cast<float>((a - mean) * scale);
+}
+
+void PpoLstm::learn(IterationStats& stats) {
+  const auto chunks = static_cast<int>(chunker_.chunks().size());
+  const int per_minibatch = chunks_per_minibatch_;
+  const int minibatches = chunks / per_minibatch;
+  RecurrentLossTerms sums;
+  for (int k = 0; k < chunks; ++k) order_[k] = k;
+  for (int epoch = 0; epoch < config_.ppo.num_epochs; ++epoch) {
+    for (int k = chunks - 1; k > 0; --k) {  // reshuffle each epoch
+      std::swap(order_[k], order_[rng_.below(static_cast<uint32_t>(k + 1))]);
+    }
+    for (int b = 0; b < minibatches; ++b) {
+      learn_minibatch(
+          std::span(order_).subspan(static_cast<size_t>(b) * per_minibatch, per_minibatch), sums);
+    }
+  }
+  const double updates = std::max(1, minibatches * config_.ppo.num_epochs);
+  const double mean_kl = sums.kl / updates;
+  stats.scalars = {sums.policy_loss / updates,
+                   sums.value_loss / updates,
+                   sums.entropy / updates,
+                   mean_kl,
+                   config_.ppo.lr,
+                   kl_coeff_};
+  kl_coeff_ = adapt_kl_coeff(kl_coeff_, mean_kl, config_.ppo.kl_target);
+}
+
+void PpoLstm::learn_minibatch(std::span<const int> picked, RecurrentLossTerms& sums) {
+  const auto chunks = chunker_.chunks();
+  const int steps = config_.max_seq_len;
+  gather_padded<float>(chunks, picked, fragment_, steps, obs_size_, obs_.data(), batch_.obs.data());
+  gather_padded<float>(chunks, picked, fragment_, steps, kActionCount, old_logits_.data(),
+                       batch_.old_logits.data());
+  gather_padded<int>(chunks, picked, fragment_, steps, 1, actions_.data(), batch_.actions.data());
+  gather_padded<float>(chunks, picked, fragment_, steps, 1, logp_.data(), batch_.old_logp.data());
+  gather_padded<float>(chunks, picked, fragment_, steps, 1, advantages_.data(),
+                       batch_.advantages.data());
+  gather_padded<float>(chunks, picked, fragment_, steps, 1, targets_.data(),
+                       batch_.value_targets.data());
+  chunk_mask(chunks, picked, steps, batch_.mask);
+  for (size_t s = 0; s < picked.size(); ++s) {
+    batch_.h0.col(static_cast<nn::Index>(s)) = chunk_h0_.col(picked[s]);
+    batch_.c0.col(static_cast<nn::Index>(s)) = chunk_c0_.col(picked[s]);
+  }
+  const PpoConfig& ppo = config_.ppo;
+  const RecurrentLossSettings settings{ppo.clip_param, ppo.vf_clip_param, ppo.vf_loss_coeff,
+                                       ppo.entropy_coeff, kl_coeff_};
+  net_.params.zero_grad();
+  const RecurrentLossTerms terms = loss_.compute(net_, batch_, settings);
+  if (ppo.grad_clip > 0) nn::clip_by_global_norm(net_.params, static_cast<float>(ppo.grad_clip));
+  adam_.step(ppo.lr);
+  sums.policy_loss += terms.policy_loss;
+  sums.value_loss += terms.value_loss;
+  sums.entropy += terms.entropy;
+  sums.kl += terms.kl;
+}
+
+void PpoLstm::save(h5::Location group) const {
+  nn::save_parameters(h5::require_group(group, "parameters"), net_.params);
+  nn::save_adam_state(h5::require_group(group, "adam"), adam_);
+  const auto& state = rng_.state();
+  h5::write_array<uint64_t>(group, "rng_state", state.data(), {state.size()});
+  h5::write_double_attr(group, "kl_coeff", kl_coeff_);
+}
+
+void PpoLstm::load(h5::Location group) {
+  nn::load_parameters(h5::open_group(group, "parameters"), net_.params);
+  nn::load_adam_state(h5::open_group(group, "adam"), adam_);
+  const auto state = h5::read_array<uint64_t>(group, "rng_state");
+  Rng::State s{};
+  std::copy_n(state.data.begin(), std::min(state.data.size(), s.size()), s.begin());
+  rng_.set_state(s);
+  kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
+}
+
+void PpoLstm::save_recurrent_state(h5::Location group) const {
+  write_state(group, "h", h_);
+  write_state(group, "c", c_);
+}
+
+void PpoLstm::load_recurrent_state(h5::Location group) {
+  const auto h = read_state(group, "h", h_);  // both checked before either is copied
+  const auto c = read_state(group, "c", c_);
+  std::copy(h.data.begin(), h.data.end(), h_.data());
+  std::copy(c.data.begin(), c.data.end(), c_.data());
+}
+
+void PpoLstm::save_sampler(h5::Location group) const {
+  save_recurrent_state(h5::require_group(group, "recurrent"));
+  save_vec_env_state(h5::require_group(group, "envs"), envs_);
+}
+
+void PpoLstm::load_sampler(h5::Location group) {
+  load_vec_env_state(h5::open_group(group, "envs"), envs_);
+  load_recurrent_state(h5::open_group(group, "recurrent"));
+}
+
+std::unique_ptr<Policy> PpoLstm::make_policy(bool stochastic) const {
+  return std::make_unique<LstmPolicy>(net_, stochastic);
+}
+
+void register_ppo_lstm(Registry& registry) {
+  registry.add_algorithm({"ppo-lstm",
+                          "PPO, dense trunk then an LSTM shared by the policy and value heads "
+                          "(RLlib use_lstm)",
+                          declare_ppo_lstm_keys,
+                          [](const TrainContext& c) { return std::make_unique<PpoLstm>(c); },
+                          {}});
+}
+
+}  // namespace uavmarl

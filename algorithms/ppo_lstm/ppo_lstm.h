@@ -1,0 +1,124 @@
+// ppo-lstm (algorithms.md, "PPO", variant `ppo-lstm`): PPO as ppo.h runs it (GAE with
+// bootstrapping on truncation only, advantages standardised per batch, num_epochs passes,
+// KL coefficient adapted after each iteration) over a recurrent policy
+// (lstm_actor_critic.h). What the recurrence changes:
+//   * Sampling keeps a state (h, c) per agent (environment x UAV), zero at each of its
+//     episode starts, and advances it one step per action. The state every chunk starts
+//     from is stored with the rollout (sequence_chunks.h).
+//   * A value for bootstrapping (a truncated episode's final observation, the fragment's
+//     last observation) is the critic's on that observation with the state advanced
+//     through it from the agent's current state, without changing that state (RLlib's
+//     get_single_step_input_dict(index="last")).
+//   * Training runs on whole chunks: minibatch_size / max_seq_len chunks per minibatch
+//     (RLlib: 128 timesteps -> 128 / 20 = 6 sequences; at least 1), the chunks reshuffled
+//     each epoch and floor(chunks / per-minibatch) minibatches per epoch (leftover
+//     chunks sit out that epoch, as ppo's leftover samples do). RLlib does not shuffle
+//     recurrent data at all and slices the padded batch at 128 timesteps, giving 6 or 7
+//     sequences per slice; whole chunks and a shuffle per epoch are the spec's "reshuffled
+//     each epoch" in a form that keeps every chunk intact.
+//   * Losses are means over a minibatch's real steps (recurrent_ppo_loss.h).
+// Every buffer is sized in the constructor, the chunks' initial states for the worst
+// case of one chunk per sample: 2 x cell_size floats per sample (65 MB at the defaults,
+// 32,000 samples of 256 cells), what RLlib holds too, as it keeps every step's state_out
+// until it chops the batch into sequences.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "algorithms/ppo_lstm/lstm_actor_critic.h"
+#include "algorithms/ppo_lstm/ppo_lstm_config.h"
+#include "algorithms/ppo_lstm/recurrent_ppo_loss.h"
+#include "algorithms/ppo_lstm/sequence_chunks.h"
+#include "core/algorithm.h"
+#include "core/env/vec_env.h"
+#include "core/nn/adam.h"
+#include "core/train/train_keys.h"
+
+namespace uavmarl {
+
+class PpoLstm final : public Algorithm {
+ public:
+  explicit PpoLstm(const TrainContext& context);
+
+  IterationStats train_iteration() override;
+  std::vector<std::string> scalar_names() const override;
+  void save(h5::Location group) const override;
+  void load(h5::Location group) override;
+  void save_sampler(h5::Location group) const override;
+  void load_sampler(h5::Location group) override;
+  std::unique_ptr<Policy> make_policy(bool stochastic) const override;
+
+  // The first half of an iteration, sampling and advantages, apart for tests.
+  void collect(IterationStats& stats);
+  // The sampler's recurrent states alone (group/h and group/c, [agents, cell_size]):
+  // part of save_sampler()/load_sampler(); load throws UsageError on another shape.
+  void save_recurrent_state(h5::Location group) const;
+  void load_recurrent_state(h5::Location group);
+
+  // What tests inspect.
+  int fragment_length() const { return fragment_; }
+  int chunks_per_minibatch() const { return chunks_per_minibatch_; }
+  std::span<const SequenceChunk> chunks() const { return chunker_.chunks(); }
+  // Chunk k's stored initial state: cell_size values each.
+  std::span<const float> chunk_h0(int k) const;
+  std::span<const float> chunk_c0(int k) const;
+  // Agent-major rollout: sample (agent a, step t) at a * fragment + t.
+  std::span<const float> rollout_observations() const { return obs_; }
+  std::span<const float> rollout_logits() const { return old_logits_; }
+  std::span<const uint8_t> rollout_episode_end() const { return episode_end_; }
+  const LstmActorCritic<float>& network() const { return net_; }
+  const nn::Matrix<float>& sampler_h() const { return h_; }
+  const nn::Matrix<float>& sampler_c() const { return c_; }
+
+ private:
+  void sample(IterationStats& stats);
+  void bootstrap_values(std::span<const float> observations, int first_agent, int count, int step,
+                        bool skip_finished);
+  void compute_advantages();
+  void learn(IterationStats& stats);
+  void learn_minibatch(std::span<const int> picked, RecurrentLossTerms& sums);
+  size_t sample_index(int agent, int t) const { return static_cast<size_t>(agent) * fragment_ + t; }
+
+  PpoLstmConfig config_;
+  TrainSettings train_;
+  Rng rng_;  // action sampling and chunk shuffles, in a fixed order
+  LstmActorCritic<float> net_;
+  nn::Adam<float> adam_;
+  VecEnv envs_;
+  double kl_coeff_;
+  int fragment_ = 0;  // steps per environment per iteration
+  int agents_ = 0;    // environments x fleet
+  int obs_size_ = 0;
+  int cell_ = 0;
+  int chunks_per_minibatch_ = 0;
+  int64_t samples_ = 0;  // agents x fragment
+
+  // Rollout, agent-major.
+  std::vector<float> obs_;
+  std::vector<int> actions_;
+  std::vector<float> logp_;
+  std::vector<float> old_logits_;
+  std::vector<float> values_;
+  std::vector<float> next_values_;
+  std::vector<float> rewards_;
+  std::vector<uint8_t> episode_end_;
+  std::vector<float> advantages_;
+  std::vector<float> targets_;
+  SequenceChunker chunker_;
+  nn::Matrix<float> chunk_h0_, chunk_c0_;  // cell x (most chunks): column k is chunk k's start
+  // Sampler state: column a is agent a's (h, c).
+  nn::Matrix<float> h_, c_;
+  nn::Matrix<float> probe_h_, probe_c_;  // bootstrapping steps that leave h_, c_ alone
+  std::vector<int> step_actions_;
+  std::vector<int8_t> env_actions_;
+  nn::Categorical<float> acting_;
+  // Learning.
+  std::vector<int> order_;  // chunk indices, reshuffled each epoch
+  ChunkBatch<float> batch_;
+  RecurrentPpoLoss<float> loss_;
+};
+
+void register_ppo_lstm(class Registry& registry);
+
+}  // namespace uavmarl

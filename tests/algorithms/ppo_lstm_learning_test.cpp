@@ -1,0 +1,113 @@
+// ppo-lstm learns the tiny world (10 x 10 cells, 2 UAVs, 1 depot, 2 clinics, 5 deliveries
+// to finish). Settings: ppo's learning-test settings (lr 1e-3, 8 epochs, batches of 2000
+// environment steps, 4 workers, seed 5) with a small recurrent net, trunk 32 then 16
+// LSTM cells, for 400,000 environment steps, and vf_loss_coeff 0.01: the critic shares the
+// trunk and the LSTM with the actor (RLlib's LSTM wrapper), and RLlib's own advice for
+// shared layers is to scale the value loss down; at 1.0 the value gradient swamps the
+// policy's and this world takes well over a million steps. With these settings seeds
+// 1, 2, 3, 5 and 8 all reached 93-100% success and returns of 282-309 (random play:
+// about -290, never a success). The margins asked here, +400 in return and +0.75 in
+// success, leave room for all of them.
+// And a seeded run is a pure function of its configuration: the same learning curve bits
+// with 1 and 2 threads; `eval --checkpoint` rebuilds the recurrent policy from the file.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "core/io/attribute.h"
+#include "core/io/file.h"
+#include "core/io/group.h"
+#include "core/io/table_io.h"
+#include "tests/support/run_command.h"
+
+namespace uavmarl {
+namespace {
+
+const std::string kTinyWorld = std::string("--config ") + UAVMARL_SOURCE_DIR +
+                               "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
+                               "/tests/algorithms/data/tiny_scenario.csv";
+const std::string kTinyLstm =
+    " --algo ppo-lstm --ppo.lr 1e-3 --ppo.hidden 32 --ppo_lstm.cell_size 16 "
+    "--ppo.vf_loss_coeff 0.01 --ppo.num_epochs 8 --ppo.train_batch_size 2000 "
+    "--train.workers 4 --quiet --seed 5";
+
+double summary(const std::string& path, const std::string& attr) {
+  auto file = h5::File::open_read_only(path);
+  return h5::read_double_attr(h5::open_group(file, "eval/summary"), attr);
+}
+
+TEST(PpoLstmLearning, BeatsRandomClearlyOnTheTinyWorld) {
+  test::ScratchDir dir;
+  const auto trained = test::run_uavmarl("train " + kTinyWorld + kTinyLstm +
+                                             " --train.env_steps 400000 --episodes 200 --out "
+                                             "lstm.h5",
+                                         dir.path());
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  const auto random = test::run_uavmarl(
+      "eval " + kTinyWorld + " --policy random --episodes 200 --seed 5 --quiet --out random.h5",
+      dir.path());
+  ASSERT_EQ(random.exit_code, 0) << random.output;
+
+  const double lstm_return = summary(dir.file("lstm.h5"), "episode_return_mean");
+  const double random_return = summary(dir.file("random.h5"), "episode_return_mean");
+  const double lstm_success = summary(dir.file("lstm.h5"), "success_mean");
+  const double random_success = summary(dir.file("random.h5"), "success_mean");
+  EXPECT_GT(lstm_return, random_return + 400.0) << lstm_return << " vs " << random_return;
+  EXPECT_GT(lstm_success, random_success + 0.75) << lstm_success << " vs " << random_success;
+
+  auto file = h5::File::open_read_only(dir.file("lstm.h5"));
+  EXPECT_EQ(h5::table_rows(file, "train/curve"), 200u);  // 400000 / 2000 per iteration
+  EXPECT_TRUE(h5::exists(file, "train/checkpoint/parameters/lstm/weight_hh"));
+  EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "ppo-lstm");
+
+  // eval --checkpoint rebuilds the policy from the file and repeats the final evaluation.
+  const auto again = test::run_uavmarl(
+      "eval --checkpoint lstm.h5 " + kTinyWorld + " --episodes 200 --seed 5 --quiet --out again.h5",
+      dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"), lstm_return);
+
+  // Another fleet size changes the observation, so the trunk's first weight does not fit.
+  const auto other_fleet = test::run_uavmarl(
+      "eval --checkpoint lstm.h5 " + kTinyWorld + " --fleet 3 --quiet --out x.h5", dir.path());
+  EXPECT_EQ(other_fleet.exit_code, 2);
+  EXPECT_NE(other_fleet.output.find("trunk/0/weight"), std::string::npos) << other_fleet.output;
+}
+
+TEST(PpoLstmLearning, SameSeedSameCurveWithOneOrTwoThreads) {
+  test::ScratchDir dir;
+  for (const char* threads : {"1", "2"}) {
+    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyLstm +
+                                         " --train.env_steps 8000 --episodes 5 --threads " +
+                                         threads + " --out t" + threads + ".h5",
+                                     dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  auto one = h5::File::open_read_only(dir.file("t1.h5"));
+  auto two = h5::File::open_read_only(dir.file("t2.h5"));
+  for (const char* field : {"episode_return_mean", "policy_loss", "value_loss", "kl", "entropy"}) {
+    const auto a = h5::read_column<double>(one, "train/curve", field);
+    const auto b = h5::read_column<double>(two, "train/curve", field);
+    ASSERT_EQ(a.size(), 4u);
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(std::memcmp(&a[k], &b[k], sizeof(double)), 0) << field << " row " << k;
+    }
+  }
+}
+
+TEST(PpoLstmLearning, BadKeysExitTwo) {
+  test::ScratchDir dir;
+  for (const char* bad : {"--ppo_lstm.cell_size 0", "--ppo_lstm.max_seq_len 0"}) {
+    const auto r = test::run_uavmarl(
+        std::string("train --algo ppo-lstm ") + bad + " --out bad.h5 --quiet", dir.path());
+    EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
+    EXPECT_NE(r.output.find(std::string(bad).substr(2, std::string(bad).find(' ') - 2)),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.h5")));
+  }
+}
+
+}  // namespace
+}  // namespace uavmarl
