@@ -2,11 +2,13 @@
 
 #include "algorithms/a2c/a2c.h"
 #include "algorithms/ppo/ppo.h"
+#include "algorithms/ppo_lstm/ppo_lstm.h"
 
 namespace uavmarl {
 
 void register_builtin_algorithms(Registry& registry) {
   register_ppo(registry);  // ppo, ppo-large
+  register_ppo_lstm(registry);
   register_a2c(registry);
 }
 
