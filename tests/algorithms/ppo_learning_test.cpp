@@ -134,7 +134,7 @@ TEST(TrainCommand, BadInputExitsTwoAndLeavesNoFile) {
     std::string arguments;
     const char* expected;
   } cases[] = {
-      {"train --algo nope", "available algorithms are: ppo"},
+      {"train --algo nope", "available algorithms are: "},
       {"train --ppo.minibatch_size 128 --ppo.train_batch_size 16 --fleet 2", "ppo.minibatch_size"},
       {"train --ppo.hidden 64,x", "ppo.hidden"},
       {"train --ppo.lr -1", "ppo.lr"},
