@@ -14,6 +14,11 @@
 // entropy bonus are IMPALA's; grad_clip 40 by global norm. Only the policy logits of the
 // target matter (RLlib's target model also carries a value head, unused by the loss), so
 // the target here is an actor network alone.
+//
+// In lock-step mode with target_update_freq 1 the sampling policy, the target and the
+// learner's policy are the same weights at every update (lag 0), so ratio = 1 and APPO's
+// update is IMPALA's up to rounding; they part where the lag is positive (asynchronous
+// actors) or the target is older (target_update_freq > 1).
 #pragma once
 
 #include <memory>

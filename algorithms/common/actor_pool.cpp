@@ -81,6 +81,7 @@ void ActorPool::start(int threads) {
   free_ = std::make_unique<BoundedQueue<RolloutFragment*>>(buffers);
   full_ = std::make_unique<BoundedQueue<RolloutFragment*>>(settings_.queue_capacity);
   for (auto& buffer : buffers_) free_->push(buffer.get());
+  actor_threads_ = actor_threads;
   threads_.reserve(actor_threads);
   for (int p = 0; p < actor_threads; ++p) threads_.emplace_back([this, p] { run_thread(p); });
 }
@@ -102,7 +103,7 @@ void ActorPool::run_thread(int thread) {
   tbb::task_arena serial(1);
   serial.execute([&] {
     try {
-      const int stride = actor_threads();
+      const int stride = actor_threads_;
       for (int k = thread;; k = k + stride < actors() ? k + stride : thread) {
         RolloutFragment* fragment = nullptr;
         if (!free_->pop(fragment)) return;
@@ -194,7 +195,7 @@ void ActorPool::load(h5::Location group) {
 }
 
 void ActorPool::stop() {
-  if (threads_.empty()) return;
+  if (!asynchronous()) return;
   {
     std::lock_guard lock(state_mutex_);
     stopping_ = true;
@@ -204,6 +205,7 @@ void ActorPool::stop() {
   free_->close();
   for (std::thread& t : threads_) t.join();
   threads_.clear();
+  actor_threads_ = 0;
 }
 
 }  // namespace uavmarl

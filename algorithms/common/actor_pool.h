@@ -2,10 +2,10 @@
 // (algorithms.md, "Asynchrony, made real"). train.workers logical actors (FragmentActor)
 // fill rollout fragments from a fixed pool of buffers; the learner takes a batch of them.
 //
-// Asynchronous (train.deterministic = false and a thread budget of at least 2): the pool
-// starts threads budget - 1 threads (at most one per actor) beside the learner's, so
-// --threads N bounds them all; thread p runs actors p, p + threads, ... in turn, each
-// stepping its environments on its own one-thread TBB arena. An actor takes the newest
+// Asynchronous (train.deterministic = false and a thread budget of at least 2): beside the
+// learner's thread the pool starts budget - 1 actor threads (at most one per actor), so
+// --threads N bounds them all; actor thread p runs actors p, p + threads, ... in turn,
+// stepping their environments on its own one-thread TBB arena. An actor takes the newest
 // published weights, samples a fragment and pushes it into the bounded learner queue,
 // waiting there while it is full; the learner pops fragments as they come.
 //
@@ -15,7 +15,9 @@
 // bit for bit whatever the thread count.
 //
 // The buffers (queue capacity + threads + one batch) are allocated once; a fragment moves
-// between the free list, an actor, the queue and the learner, never copied.
+// between the free list, an actor, the queue and the learner, never copied, so an actor
+// never waits for a free buffer, only on the full queue. After the last update the actors
+// fill the queue and wait there, idle, until stop() or the destructor.
 #pragma once
 
 #include <atomic>
@@ -62,8 +64,8 @@ class ActorPool {
   // Gives BATCH's buffers back once the learner is done with them.
   void release(std::vector<RolloutFragment*>& batch);
 
-  bool asynchronous() const { return !threads_.empty(); }
-  int actor_threads() const { return static_cast<int>(threads_.size()); }
+  bool asynchronous() const { return actor_threads_ > 0; }
+  int actor_threads() const { return actor_threads_; }
   int actors() const { return static_cast<int>(actors_.size()); }
   // Time actor threads spent waiting on a full queue since the last call, summed.
   Clock::duration take_blocked_time();
@@ -95,6 +97,7 @@ class ActorPool {
 
   // Asynchronous mode.
   std::unique_ptr<BoundedQueue<RolloutFragment*>> free_, full_;
+  int actor_threads_ = 0;  // fixed before the threads start, cleared once they are joined
   std::vector<std::thread> threads_;
   std::atomic<int64_t> blocked_ns_{0};
   std::mutex state_mutex_;

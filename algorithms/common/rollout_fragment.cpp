@@ -17,12 +17,15 @@ RolloutFragment::RolloutFragment(int steps_per_agent, int num_envs, int fleet, i
   terminated.resize(n);
   episode_end.resize(n);
   next_ref.resize(n);
-  // Per agent: one bootstrap after the last step, plus one final observation per time-out;
-  // time-outs are at least max_episode_steps apart, so at most ceil(steps / max) of them.
-  const int max_steps = std::max(1, max_episode_steps);
-  const int timeouts = (steps + max_steps - 1) / max_steps;
-  extra_obs.resize(static_cast<size_t>(agents) * (1 + timeouts) * observation_size);
+  extra_obs.resize(static_cast<size_t>(extra_columns(steps, agents, max_episode_steps)) *
+                   observation_size);
   episodes.reserve(static_cast<size_t>(envs) * steps);
+}
+
+int RolloutFragment::extra_columns(int steps, int agents, int max_episode_steps) {
+  const int max_steps = std::max(1, max_episode_steps);
+  const int timeouts = (steps + max_steps - 1) / max_steps;  // at most ceil(steps / max)
+  return agents * (1 + timeouts);
 }
 
 int RolloutFragment::add_extra(const float* column) {

@@ -31,6 +31,10 @@ struct RolloutFragment {
   int envs = 0;
   int observation_size = 0;
   int samples() const { return agents * steps; }
+  // Extra columns a fragment needs at most: per agent one bootstrap after the last step,
+  // plus one final observation per time-out, and time-outs are at least
+  // MAX_EPISODE_STEPS apart.
+  static int extra_columns(int steps, int agents, int max_episode_steps);
   int extra_capacity() const { return static_cast<int>(extra_obs.size()) / observation_size; }
   // Appends OBS (observation_size floats) as an extra column; returns its reference.
   int add_extra(const float* obs);

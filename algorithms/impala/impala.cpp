@@ -61,9 +61,9 @@ Impala::Impala(const TrainContext& context, const std::string& prefix)
   pg_advantages_.resize(n);
   logits_grad_.resize(kActionCount, n);
   value_grad_.resize(1, n);
-  const RolloutFragment shape(config_.rollout_fragment_length, train_.envs_per_worker,
-                              context.env.fleet_size, obs_size_, context.env.max_steps);
-  extra_values_.resize(shape.extra_capacity());
+  extra_values_.resize(RolloutFragment::extra_columns(
+      config_.rollout_fragment_length, train_.envs_per_worker * context.env.fleet_size,
+      context.env.max_steps));
   last_mark_ = Clock::now();
 }
 

@@ -13,7 +13,13 @@
 //
 // train.deterministic = true (and --threads 1) runs actors and learner in lock-step: the
 // batch's fragments are sampled with the weights of the last broadcast, then trained on,
-// so the lag is (v mod broadcast_interval): 0 with the defaults.
+// so the lag is (v mod broadcast_interval): 0 with the defaults; the learner's wait is then
+// the time the batch took to sample, and no actor ever blocks.
+//
+// Checkpoints: save() holds the parameters, Adam, the weights version and the schedule's
+// position (the learner draws no random numbers; the actors' generators are sampler
+// state); save_sampler() every actor's environments and generator (ActorPool). Resuming
+// repeats a run bit for bit in lock-step mode with broadcast_interval 1.
 //
 // Appo derives from this class and replaces the policy term (virtual hooks below).
 #pragma once

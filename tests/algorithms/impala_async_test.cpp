@@ -237,3 +237,27 @@ TEST(Appo, KlCoefficientAdaptsWhenTheKlLossIsOn) {
 
 }  // namespace
 }  // namespace uavmarl
+
+namespace uavmarl {
+namespace {
+
+TEST(ImpalaKeys, BadValuesExitTwoNamingTheKey) {
+  test::ScratchDir dir;
+  const struct {
+    std::string arguments;
+    const char* expected;
+  } cases[] = {
+      {"train --algo impala --impala.hidden 64,x", "impala.hidden"},
+      {"train --algo impala --impala.learner_queue_size 0", "impala.learner_queue_size"},
+      {"train --algo appo --appo.clip_param 0", "appo.clip_param"},
+      {"train --algo appo --appo.target_update_freq 0", "appo.target_update_freq"},
+  };
+  for (const auto& c : cases) {
+    const auto r = test::run_uavmarl(c.arguments + " --out bad.h5 --quiet", dir.path());
+    EXPECT_EQ(r.exit_code, 2) << c.arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace uavmarl
