@@ -45,7 +45,7 @@ namespace uavmarl {
 
 class Impala : public Algorithm {
  public:
-  Impala(const TrainContext& context, const std::string& prefix = "impala");
+  explicit Impala(const TrainContext& context, const std::string& prefix = "impala");
   ~Impala() override;
 
   IterationStats train_iteration() override;
