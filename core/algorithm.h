@@ -32,7 +32,9 @@ struct IterationStats {
   int64_t env_steps = 0;                 // environment steps sampled in this iteration
   int64_t agent_steps = 0;               // UAV actions sampled in this iteration
   std::vector<EpisodeMetrics> episodes;  // episodes that finished in this iteration
-  // The algorithm's scalars, in the order of Algorithm::scalar_names().
+  // The algorithm's scalars, in the order of Algorithm::scalar_names(). Those measuring
+  // wall-clock time are named *_fraction or *_s: they are the only ones a seeded run may
+  // not repeat exactly.
   std::vector<double> scalars;
 };
 

@@ -90,9 +90,17 @@ std::unique_ptr<Algorithm> make(const config::Config& config, uint64_t seed) {
   return entry.make(TrainContext{config, env, Scenario::load(env), seed});
 }
 
-void expect_same_bits(const IterationStats& a, const IterationStats& b, const std::string& what) {
+// Wall-clock scalars (algorithm.h: names ending in _fraction or _s) are not part of a run's
+// bits.
+bool is_timing(const std::string& name) {
+  return name.ends_with("_fraction") || name.ends_with("_s");
+}
+
+void expect_same_bits(const IterationStats& a, const IterationStats& b,
+                      const std::vector<std::string>& names, const std::string& what) {
   ASSERT_EQ(a.scalars.size(), b.scalars.size()) << what;
   for (size_t i = 0; i < a.scalars.size(); ++i) {
+    if (is_timing(names[i])) continue;
     EXPECT_EQ(std::memcmp(&a.scalars[i], &b.scalars[i], sizeof(double)), 0)
         << what << ": scalar " << i << " " << a.scalars[i] << " vs " << b.scalars[i];
   }
@@ -150,7 +158,7 @@ TEST_P(AlgorithmConformance, SavedAndRestoredItContinuesBitForBit) {
   for (int update = 0; update < 2; ++update) {
     const IterationStats a = run_with_threads(1, [&] { return original->train_iteration(); });
     const IterationStats b = run_with_threads(2, [&] { return restored->train_iteration(); });
-    expect_same_bits(a, b, "update " + std::to_string(update + 3));
+    expect_same_bits(a, b, original->scalar_names(), "update " + std::to_string(update + 3));
   }
 }
 
@@ -161,7 +169,7 @@ TEST_P(AlgorithmConformance, SameSeedSameUpdates) {
   for (int update = 0; update < 2; ++update) {
     const IterationStats x = run_with_threads(1, [&] { return a->train_iteration(); });
     const IterationStats y = run_with_threads(2, [&] { return b->train_iteration(); });
-    expect_same_bits(x, y, "update " + std::to_string(update + 1));
+    expect_same_bits(x, y, a->scalar_names(), "update " + std::to_string(update + 1));
   }
 }
 
