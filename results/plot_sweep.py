@@ -315,7 +315,7 @@ def write_table(table, folder, path, written):
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for _, row in table.iterrows():
-        training = "–" if math.isnan(row["training_s"]) else f"{row['training_s']:.1f}"
+        training = "–" if math.isnan(row["training_s"]) else f"{row['training_s']:.2f}"
         lines.append(
             f"| {row['algorithm']} | {row['fleet']} | {row['arrival_rate']:g} | {row['seeds']} "
             f"| {row['episodes']} | {interval_text(row, 'success', 3)} "

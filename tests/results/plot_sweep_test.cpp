@@ -8,16 +8,19 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/io/attribute.h"
 #include "core/io/file.h"
 #include "core/io/group.h"
+#include "core/io/table_io.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
@@ -31,6 +34,10 @@ const std::string kSource = UAVMARL_SOURCE_DIR;
 const std::string kTinyWorld = "--config " + kSource + "/tests/algorithms/data/tiny.ini " +
                                "--scenario " + kSource + "/tests/algorithms/data/tiny_scenario.csv";
 const std::string kExperiment = "results/tiny";  // where --run.experiment tiny writes
+// PPO on the tiny world: 6 iterations of 500 environment steps, well under a second.
+const std::string kTinyPpo =
+    "--algo ppo --ppo.hidden 32,32 --ppo.num_epochs 2 --ppo.train_batch_size 500 "
+    "--train.workers 2 --train.envs_per_worker 2 --train.env_steps 3000";
 
 // Like test::run_uavmarl, for the Python script: Debian's interpreter, which has h5py.
 CommandResult run_plot_sweep(const std::string& arguments, const std::string& directory) {
@@ -63,27 +70,35 @@ std::string fixed(double value, int digits) {
 
 // One row of the expected table: a cell (algorithm x fleet) and the files of its seeds.
 struct Cell {
+  std::string command;  // train or eval
   std::string algorithm;
   int fleet = 0;
-  std::vector<std::string> files;  // relative to the sweep folder
+  std::vector<std::string> files;  // relative to the sweep folder, seed 0, 1, ...
 };
 
-// The sweep, made once for the suite: heuristics at fleet 2 and 3, random with two seeds.
+std::string run_options(const Cell& cell) {
+  return cell.command == "train" ? kTinyPpo : "--policy " + cell.algorithm;
+}
+
+// The sweep, made once for the suite: PPO and the heuristics at fleet 2 and 3, some cells with
+// two seeds (a band, a mean over seeds), some with one (the file's own interval).
 class PlotSweep : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     sweep_ = std::make_unique<ScratchDir>();
-    cells_ = {{"greedy", 2, {"greedy-n2-l0.2-s0.h5"}},
-              {"greedy", 3, {"greedy-n3-l0.2-s0.h5"}},
-              {"random", 2, {"random-n2-l0.2-s0.h5", "random-n2-l0.2-s1.h5"}},
-              {"random", 3, {"random-n3-l0.2-s0.h5", "random-n3-l0.2-s1.h5"}}};
+    cells_ = {{"train", "ppo", 2, {"ppo-n2-l0.2-s0.h5", "ppo-n2-l0.2-s1.h5"}},
+              {"train", "ppo", 3, {"ppo-n3-l0.2-s0.h5"}},
+              {"eval", "greedy", 2, {"greedy-n2-l0.2-s0.h5"}},
+              {"eval", "greedy", 3, {"greedy-n3-l0.2-s0.h5"}},
+              {"eval", "random", 2, {"random-n2-l0.2-s0.h5", "random-n2-l0.2-s1.h5"}},
+              {"eval", "random", 3, {"random-n3-l0.2-s0.h5"}}};
     for (const auto& cell : cells_) {
       for (size_t seed = 0; seed < cell.files.size(); ++seed) {
-        const auto r =
-            test::run_uavmarl("eval " + kTinyWorld + " --policy " + cell.algorithm + " --fleet " +
-                                  std::to_string(cell.fleet) + " --seed " + std::to_string(seed) +
-                                  " --episodes 5 --run.experiment tiny --quiet",
-                              sweep_->path());
+        const auto r = test::run_uavmarl(cell.command + " " + kTinyWorld + " " + run_options(cell) +
+                                             " --fleet " + std::to_string(cell.fleet) + " --seed " +
+                                             std::to_string(seed) +
+                                             " --episodes 5 --run.experiment tiny --quiet",
+                                         sweep_->path());
         ASSERT_EQ(r.exit_code, 0) << r.output;
       }
     }
@@ -103,14 +118,49 @@ class PlotSweep : public ::testing::Test {
 std::unique_ptr<ScratchDir> PlotSweep::sweep_;
 std::vector<Cell> PlotSweep::cells_;
 
-// The mean over a cell's seeds of a metric of their /eval/summary.
-double summary_mean(const std::string& folder, const Cell& cell, const std::string& metric) {
+// The table's numbers for a metric, read from the cell files: the mean over seeds and its
+// 95% interval, the file's own for one seed, Student's t over the seeds' means for two.
+struct Interval {
+  double mean = 0.0, low = 0.0, high = 0.0;
+};
+
+Interval expected_interval(const std::string& folder, const Cell& cell, const std::string& metric) {
+  std::vector<Interval> seeds;
+  for (const auto& name : cell.files) {
+    auto file = h5::File::open_read_only(folder + "/" + name);
+    const auto summary = h5::open_group(file, "eval/summary");
+    seeds.push_back({h5::read_double_attr(summary, metric + "_mean"),
+                     h5::read_double_attr(summary, metric + "_ci95_low"),
+                     h5::read_double_attr(summary, metric + "_ci95_high")});
+  }
+  if (seeds.size() == 1) return seeds[0];
+  EXPECT_EQ(seeds.size(), 2u) << "the test knows t for one degree of freedom only";
+  const double mean = (seeds[0].mean + seeds[1].mean) / 2.0;
+  const double standard_error = std::abs(seeds[0].mean - seeds[1].mean) / 2.0;
+  const double t975 = 12.706;  // Student's t, 1 degree of freedom
+  return {mean, mean - t975 * standard_error, mean + t975 * standard_error};
+}
+
+// The mean over a cell's seeds of the last wall_s of their learning curves.
+double expected_training_s(const std::string& folder, const Cell& cell) {
   double sum = 0.0;
   for (const auto& name : cell.files) {
     auto file = h5::File::open_read_only(folder + "/" + name);
-    sum += h5::read_double_attr(h5::open_group(file, "eval/summary"), metric + "_mean");
+    sum += h5::read_column<double>(file, "train/curve", "wall_s").back();
   }
   return sum / static_cast<double>(cell.files.size());
+}
+
+// "MEAN [LOW, HIGH]" in the table row, found by its mean as printed.
+std::optional<Interval> interval_in(const std::string& row, const std::string& mean_text) {
+  const auto at = row.find("| " + mean_text + " [");
+  if (at == std::string::npos) return std::nullopt;
+  Interval interval;
+  if (std::sscanf(row.c_str() + at, "| %lf [%lf, %lf]", &interval.mean, &interval.low,
+                  &interval.high) != 3) {
+    return std::nullopt;
+  }
+  return interval;
 }
 
 // The table line that starts with `prefix`, or "" when there is none.
@@ -146,12 +196,17 @@ TEST_F(PlotSweep, DrawsEveryFigureAndATableRowPerCellWithTheSummaryNumbers) {
   const auto r = run_plot_sweep("'" + folder() + "'", ".");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string out = folder() + "/figures";
-  EXPECT_NE(r.output.find("read 6 result files"), std::string::npos) << r.output;
-  for (const char* name : {"mission_time.png", "success_rate.png", "table.md"}) {
+  size_t files = 0;
+  for (const auto& cell : cells_) files += cell.files.size();
+  EXPECT_NE(r.output.find("read " + std::to_string(files) + " result files"), std::string::npos)
+      << r.output;
+  const std::vector<std::string> figures = {"training_time.png", "learning_curves.png",
+                                            "mission_time.png", "success_rate.png"};
+  for (const auto& name : figures) {
     EXPECT_NE(r.output.find("wrote " + out + "/" + name), std::string::npos) << r.output;
-  }
-  for (const char* name : {"mission_time.png", "success_rate.png"})
     expect_png_figure(out + "/" + name);
+  }
+  EXPECT_NE(r.output.find("wrote " + out + "/table.md"), std::string::npos) << r.output;
 
   const std::string table = read_text(out + "/table.md");
   for (const auto& cell : cells_) {
@@ -163,10 +218,25 @@ TEST_F(PlotSweep, DrawsEveryFigureAndATableRowPerCellWithTheSummaryNumbers) {
     ASSERT_FALSE(row.empty()) << key << " in\n" << table;
     for (const auto& [metric, digits] :
          {std::pair{"success", 3}, {"mission_time_s", 1}, {"episode_return", 2}}) {
-      const std::string mean = fixed(summary_mean(folder(), cell, metric), digits);
-      EXPECT_NE(row.find("| " + mean + " ["), std::string::npos) << metric << ": " << row;
+      const Interval expected = expected_interval(folder(), cell, metric);
+      const auto shown = interval_in(row, fixed(expected.mean, digits));
+      ASSERT_TRUE(shown.has_value())
+          << metric << " " << fixed(expected.mean, digits) << ": " << row;
+      const double rounding = 0.51 * std::pow(10.0, -digits);
+      EXPECT_NEAR(shown->low, expected.low, rounding) << metric << ": " << row;
+      EXPECT_NEAR(shown->high, expected.high, rounding) << metric << ": " << row;
     }
+    const std::string training =
+        cell.command == "train" ? fixed(expected_training_s(folder(), cell), 2) : "–";
+    EXPECT_TRUE(row.ends_with("| " + training + " |"))
+        << "training time " << training << ": " << row;
   }
+  size_t rows = 0;
+  std::istringstream lines(table);
+  for (std::string line; std::getline(lines, line);) {
+    rows += line.starts_with("| ") && !line.starts_with("| algorithm");
+  }
+  EXPECT_EQ(rows, cells_.size()) << table;
 }
 
 TEST(PlotSweepRefuses, AFolderWithoutResultFiles) {
