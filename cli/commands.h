@@ -11,6 +11,7 @@ using Args = std::vector<std::string>;
 
 int run_train(const Args& args);
 int run_eval(const Args& args);
+int run_sweep(const Args& args);
 int run_list(const Args& args);
 int run_scenario(const Args& args);
 int run_bench(const Args& args);

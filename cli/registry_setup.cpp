@@ -4,6 +4,7 @@
 #include "cli/options.h"
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
+#include "core/sweep/sweep_keys.h"
 #include "core/train/train_keys.h"
 #include "plugins/plugin_loader.h"
 
@@ -29,6 +30,9 @@ config::Schema run_schema(const Registry& registry) {
   for (const AlgorithmEntry* entry : registry.algorithms()) {
     if (entry->declare_keys) entry->declare_keys(schema);
   }
+  // Last, so their [sweep] section follows the keys they sweep; an experiment file that
+  // describes a sweep then also reads in train and eval.
+  sweep::declare_sweep_keys(schema);
   return schema;
 }
 
