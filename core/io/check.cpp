@@ -53,8 +53,12 @@ std::string path_part(hid_t id) {
 }  // namespace
 
 void silence_hdf5_errors() {
-  static std::once_flag once;
-  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+  // A thread-safe HDF5 keeps one error stack per thread, each printing by default, so
+  // every thread that opens files (the cells of a sweep) silences its own.
+  thread_local bool silenced = false;
+  if (silenced) return;
+  silenced = true;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 
 void throw_hdf5_error(std::string_view what) {
