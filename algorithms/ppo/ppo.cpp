@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include <tbb/parallel_for.h>
+
 #include "algorithms/common/actor_critic.h"
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/shared_trunk_net.h"
@@ -62,17 +64,24 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
                      "allowed: at most " +
                      std::to_string(samples));
   }
+  if (config_.minibatch_shards > config_.minibatch_size) {
+    throw UsageError(variant.section +
+                     ".minibatch_shards = " + std::to_string(config_.minibatch_shards) +
+                     " is more than the " + std::to_string(config_.minibatch_size) +
+                     " samples of a minibatch (" + variant.section + ".minibatch_size)");
+  }
   order_.resize(static_cast<size_t>(samples));
-  const int m = config_.minibatch_size;
-  mb_obs_.resize(obs_size_, m);
-  mb_old_logits_.resize(kActionCount, m);
-  logits_grad_.resize(kActionCount, m);
-  value_grad_.resize(1, m);
-  mb_actions_.resize(m);
-  mb_logp_.resize(m);
-  mb_kl_.resize(m);
-  mb_entropy_.resize(m);
-  mb_coeff_.resize(m);
+  const int part_capacity =
+      (config_.minibatch_size + config_.minibatch_shards - 1) / config_.minibatch_shards;
+  for (int p = 0; p < config_.minibatch_shards; ++p) {
+    std::unique_ptr<PolicyValueNet> replica;
+    if (p > 0) {
+      replica = make_net(context, config_, variant);
+      replica->params().copy_values_from(net_->params());
+    }
+    parts_.emplace_back(net_.get(), std::move(replica), obs_size_, part_capacity);
+  }
+  part_sums_.resize(parts_.size());
   envs_.reset();
 }
 
@@ -115,52 +124,30 @@ void Ppo::learn(IterationStats& stats) {
 
 void Ppo::learn_minibatch(std::span<const int> indices, double& policy_loss, double& value_loss,
                           double& entropy, double& kl) {
-  const int m = static_cast<int>(indices.size());
-  const auto old_logits = rollout_.logits();
-  for (int j = 0; j < m; ++j) {
-    const size_t k = static_cast<size_t>(indices[j]);
-    std::memcpy(mb_obs_.col(j).data(), rollout_.observation(k).data(), sizeof(float) * obs_size_);
-    mb_old_logits_.col(j) = old_logits.col(static_cast<nn::Index>(k));
-    mb_actions_[j] = rollout_.actions()[k];
+  const double inv_m = 1.0 / static_cast<double>(indices.size());
+  const size_t parts = parts_.size();
+  for (PpoMinibatchPart& part : parts_) part.net().params().zero_grad();
+  tbb::parallel_for(size_t{0}, parts, [&](size_t p) {
+    // Part p takes the p-th of `parts` contiguous slices, the first ones one longer.
+    const size_t base = indices.size() / parts, extra = indices.size() % parts;
+    const size_t first = p * base + std::min(p, extra);
+    part_sums_[p] = parts_[p].accumulate_gradient(
+        rollout_, indices.subspan(first, base + (p < extra ? 1 : 0)), inv_m, config_, kl_coeff_);
+  });
+  nn::ParameterSet<float>& params = net_->params();
+  for (size_t p = 1; p < parts; ++p) {  // in a fixed order, so the sum has fixed bits
+    const nn::ParameterSet<float>& replica = parts_[p].net().params();
+    for (size_t i = 0; i < params.size(); ++i) params[i].grad += replica[i].grad;
   }
-  net_->params().zero_grad();
-  const PolicyValue out = net_->forward(mb_obs_);
-  new_dist_.set_logits(out.logits);
-  old_dist_.set_logits(mb_old_logits_);
-  new_dist_.log_prob(mb_actions_, mb_logp_);
-  new_dist_.kl_from(old_dist_, mb_kl_);
-  new_dist_.entropy(mb_entropy_);
-  const double inv_m = 1.0 / m;
-  for (int j = 0; j < m; ++j) {
-    const size_t k = static_cast<size_t>(indices[j]);
-    const SurrogateTerm term = ppo_surrogate(rollout_.advantages()[k], mb_logp_(j),
-                                             rollout_.log_probs()[k], config_.clip_param);
-    policy_loss += term.loss * inv_m;
-    mb_coeff_(j) = static_cast<float>(term.dloss_dlogp * inv_m);
-  }
-  logits_grad_.setZero();
-  new_dist_.add_log_prob_grad(mb_actions_, mb_coeff_, logits_grad_);
-  if (kl_coeff_ > 0) {
-    mb_coeff_.setConstant(static_cast<float>(kl_coeff_ * inv_m));
-    new_dist_.add_kl_grad(old_dist_, mb_coeff_, logits_grad_);
-  }
-  if (config_.entropy_coeff > 0) {
-    mb_coeff_.setConstant(static_cast<float>(-config_.entropy_coeff * inv_m));
-    new_dist_.add_entropy_grad(mb_coeff_, logits_grad_);
-  }
-  for (int j = 0; j < m; ++j) {
-    const ValueTerm term =
-        ppo_value_error(out.values(0, j), rollout_.value_targets()[static_cast<size_t>(indices[j])],
-                        config_.vf_clip_param);
-    value_loss += term.loss * inv_m;
-    value_grad_(0, j) = static_cast<float>(config_.vf_loss_coeff * term.dloss_dvalue * inv_m);
-  }
-  net_->backward(logits_grad_, value_grad_);
-  if (config_.grad_clip > 0)
-    nn::clip_by_global_norm(net_->params(), static_cast<float>(config_.grad_clip));
+  if (config_.grad_clip > 0) nn::clip_by_global_norm(params, static_cast<float>(config_.grad_clip));
   adam_.step(config_.lr);
-  entropy += mb_entropy_.mean();
-  kl += mb_kl_.mean();
+  for (size_t p = 1; p < parts; ++p) parts_[p].net().params().copy_values_from(params);
+  for (const PpoMinibatchPart::Sums& sums : part_sums_) {
+    policy_loss += sums.policy_loss;
+    value_loss += sums.value_loss;
+    entropy += sums.entropy;
+    kl += sums.kl;
+  }
 }
 
 void Ppo::save(h5::Location group) const {
@@ -173,6 +160,8 @@ void Ppo::save(h5::Location group) const {
 
 void Ppo::load(h5::Location group) {
   nn::load_parameters(h5::open_group(group, "parameters"), net_->params());
+  for (size_t p = 1; p < parts_.size(); ++p)
+    parts_[p].net().params().copy_values_from(net_->params());
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
   const auto state = h5::read_array<uint64_t>(group, "rng_state");
   Rng::State s{};

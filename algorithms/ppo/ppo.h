@@ -21,6 +21,7 @@
 #include "algorithms/common/policy_value_net.h"
 #include "algorithms/common/rollout.h"
 #include "algorithms/ppo/ppo_config.h"
+#include "algorithms/ppo/ppo_minibatch.h"
 #include "core/algorithm.h"
 #include "core/env/vec_env.h"
 #include "core/nn/adam.h"
@@ -64,15 +65,9 @@ class Ppo final : public Algorithm {
   double kl_coeff_;
   int obs_size_ = 0;
 
-  // Minibatch scratch.
-  std::vector<int> order_;
-  nn::Matrix<float> mb_obs_;
-  nn::Matrix<float> mb_old_logits_;
-  nn::Matrix<float> logits_grad_;
-  nn::Matrix<float> value_grad_;
-  std::vector<int> mb_actions_;
-  nn::Vector<float> mb_logp_, mb_kl_, mb_entropy_, mb_coeff_;
-  nn::Categorical<float> new_dist_, old_dist_;
+  std::vector<int> order_;  // the samples, reshuffled each epoch
+  std::vector<PpoMinibatchPart> parts_;
+  std::vector<PpoMinibatchPart::Sums> part_sums_;
 };
 
 void register_ppo(class Registry& registry);

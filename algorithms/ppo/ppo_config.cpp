@@ -13,6 +13,11 @@ void declare_ppo_keys(config::Schema& schema, const std::string& section,
                        "Steps per iteration, counted as train.count_steps_by")
                  .at_least(1));
   schema.add(integer_key(key("minibatch_size"), 128, "samples", "SGD minibatch").at_least(1));
+  schema.add(integer_key(key("minibatch_shards"), 2, "parts",
+                         "Parts of each minibatch whose gradients are computed in parallel and "
+                         "summed (logical, like train.workers: results depend on it, not on "
+                         "--threads; not an RLlib key)")
+                 .at_least(1));
   schema.add(
       integer_key(key("num_epochs"), 30, "epochs", "SGD passes over each batch").at_least(1));
   schema.add(real_key(key("clip_param"), 0.3, "", "Surrogate clip epsilon").above(0));
@@ -40,6 +45,7 @@ PpoConfig ppo_config_from(const config::Config& config, const std::string& secti
   c.lambda = config.get_real(key("lambda"));
   c.train_batch_size = config.get_count(key("train_batch_size"));
   c.minibatch_size = config.get_int(key("minibatch_size"));
+  c.minibatch_shards = config.get_int(key("minibatch_shards"));
   c.num_epochs = config.get_int(key("num_epochs"));
   c.clip_param = config.get_real(key("clip_param"));
   c.vf_clip_param = config.get_real(key("vf_clip_param"));

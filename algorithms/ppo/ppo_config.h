@@ -23,6 +23,7 @@ struct PpoConfig {
   double lambda = 1.0;
   int64_t train_batch_size = 4000;  // steps, counted as train.count_steps_by
   int minibatch_size = 128;         // samples
+  int minibatch_shards = 2;         // parts computed in parallel (ppo_minibatch.h)
   int num_epochs = 30;
   double clip_param = 0.3;
   double vf_clip_param = 10.0;

@@ -1,5 +1,6 @@
 #include "core/run/train_job.h"
 
+#include <optional>
 #include <system_error>
 
 #include "core/config/ini_source.h"
@@ -89,11 +90,13 @@ TrainJobResult run_session(const RunPlan& plan, h5::AtomicOutputFile& out, Algor
   TrainJobResult result;
   result.algorithm = plan.entry.name;
   result.fleet_size = plan.env.fleet_size;
-  TrainCurve curve(out.file(), algorithm.scalar_names());
-  if (restored_rows) curve.restore(*restored_rows);
+  // Closed before OUT is: a dataset must not outlive its file.
+  std::optional<TrainCurve> curve;
+  curve.emplace(out.file(), algorithm.scalar_names());
+  if (restored_rows) curve->restore(*restored_rows);
   const fs::path checkpoint_path = checkpoint_path_for(out.final_path());
   const auto checkpoint = [&] {
-    save_checkpoint_file(checkpoint_path, plan.metadata, curve, algorithm, progress);
+    save_checkpoint_file(checkpoint_path, plan.metadata, *curve, algorithm, progress);
   };
   // A new run checkpoints before its first iteration, so that a failure at any point
   // leaves a good checkpoint behind.
@@ -109,13 +112,14 @@ TrainJobResult run_session(const RunPlan& plan, h5::AtomicOutputFile& out, Algor
     if (p.iterations % plan.train.checkpoint_every == 0) checkpoint();
   };
   const TrainLoopResult loop = run_with_threads(
-      plan.job.threads, [&] { return run_training(algorithm, curve, progress, options); });
+      plan.job.threads, [&] { return run_training(algorithm, *curve, progress, options); });
   if (plan.job.progress) plan.job.progress->finish();
   result.progress = progress;
   const std::string resume_hint =
       "; continue with: uavmarl train --resume " + out.final_path().string();
 
   if (loop.end == TrainLoopEnd::kNonFinite) {
+    curve.reset();
     const int64_t good = checkpoint_iteration(out.final_path());
     out.keep_partial();
     result.end = JobEnd::kFailed;
@@ -127,6 +131,7 @@ TrainJobResult run_session(const RunPlan& plan, h5::AtomicOutputFile& out, Algor
     return result;
   }
   checkpoint();
+  curve.reset();
   write_checkpoint_group(h5::create_group(out.file(), "train/checkpoint"), algorithm, progress);
   if (loop.end == TrainLoopEnd::kInterrupted) {
     out.keep_partial();
