@@ -19,7 +19,8 @@ const CommandOptions kTrainOptions{
     .switches = {overwrite_switch()},
     .values = {{"resume", "FILE",
                 "continue the interrupted run whose result is FILE (NAME.h5, or its .partial "
-                "or .ckpt), with its own configuration"}}};
+                "or .ckpt), with its own configuration; with --overwrite when that run itself "
+                "was started with --overwrite over a finished NAME.h5"}}};
 
 // A resumed run keeps its configuration: only how it runs may change.
 void check_resume_options(const ParsedCommandLine& parsed) {
@@ -75,14 +76,14 @@ int run_train(const Args& args) {
   job.stop = interrupt.flag();
   job.progress = &progress;
   TrainJobResult result;
+  job.existing =
+      parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace : h5::ExistingFile::kRefuse;
   if (resume) {
     job.out_path = result_path_of(*resume);
     result = resume_train_job(job, schema);
   } else {
     const TrainSettings train = train_settings_from(parsed.config);
     job.out_path = config::output_path(parsed.config, registry.algorithm(train.algorithm).name);
-    job.existing =
-        parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace : h5::ExistingFile::kRefuse;
     result = run_train_job(job);
   }
   switch (result.end) {

@@ -10,6 +10,7 @@
 #include "core/nn/grad_clip.h"
 #include "core/nn/parameter_io.h"
 #include "core/registry.h"
+#include "core/train/rng_io.h"
 
 namespace uavmarl {
 namespace {
@@ -84,17 +85,13 @@ void A2c::learn(IterationStats& stats) {
 void A2c::save(h5::Location group) const {
   nn::save_parameters(h5::require_group(group, "parameters"), net_->params());
   nn::save_adam_state(h5::require_group(group, "adam"), adam_);
-  const auto& state = rng_.state();
-  h5::write_array<uint64_t>(group, "rng_state", state.data(), {state.size()});
+  save_rng(group, "rng_state", rng_);
 }
 
 void A2c::load(h5::Location group) {
   nn::load_parameters(h5::open_group(group, "parameters"), net_->params());
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
-  const auto state = h5::read_array<uint64_t>(group, "rng_state");
-  Rng::State s{};
-  std::copy_n(state.data.begin(), std::min(state.data.size(), s.size()), s.begin());
-  rng_.set_state(s);
+  load_rng(group, "rng_state", rng_);
 }
 
 void A2c::save_sampler(h5::Location group) const {

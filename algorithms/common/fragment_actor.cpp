@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/group.h"
+#include "core/train/rng_io.h"
 
 namespace uavmarl {
 
@@ -79,20 +80,12 @@ void FragmentActor::record_step(int t, RolloutFragment& fragment) {
 
 void FragmentActor::save(h5::Location group) const {
   save_vec_env_state(h5::require_group(group, "envs"), envs_);
-  const auto& state = rng_.state();
-  h5::write_array<uint64_t>(group, "rng_state", state.data(), {state.size()});
+  save_rng(group, "rng_state", rng_);
 }
 
 void FragmentActor::load(h5::Location group) {
   load_vec_env_state(h5::open_group(group, "envs"), envs_);
-  const auto state = h5::read_array<uint64_t>(group, "rng_state");
-  Rng::State s{};
-  if (state.data.size() != s.size())
-    throw UsageError("actor " + std::to_string(index_) + ": rng_state has " +
-                     std::to_string(state.data.size()) + " words; expected " +
-                     std::to_string(s.size()));
-  std::copy_n(state.data.begin(), s.size(), s.begin());
-  rng_.set_state(s);
+  load_rng(group, "rng_state", rng_);
 }
 
 }  // namespace uavmarl

@@ -17,6 +17,7 @@
 #include "core/nn/grad_clip.h"
 #include "core/nn/parameter_io.h"
 #include "core/registry.h"
+#include "core/train/rng_io.h"
 
 namespace uavmarl {
 namespace {
@@ -153,8 +154,7 @@ void Ppo::learn_minibatch(std::span<const int> indices, double& policy_loss, dou
 void Ppo::save(h5::Location group) const {
   nn::save_parameters(h5::require_group(group, "parameters"), net_->params());
   nn::save_adam_state(h5::require_group(group, "adam"), adam_);
-  const auto& state = rng_.state();
-  h5::write_array<uint64_t>(group, "rng_state", state.data(), {state.size()});
+  save_rng(group, "rng_state", rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
 }
 
@@ -163,10 +163,7 @@ void Ppo::load(h5::Location group) {
   for (size_t p = 1; p < parts_.size(); ++p)
     parts_[p].net().params().copy_values_from(net_->params());
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
-  const auto state = h5::read_array<uint64_t>(group, "rng_state");
-  Rng::State s{};
-  std::copy_n(state.data.begin(), std::min(state.data.size(), s.size()), s.begin());
-  rng_.set_state(s);
+  load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
 }
 

@@ -16,7 +16,7 @@ void declare_ppo_keys(config::Schema& schema, const std::string& section,
   schema.add(integer_key(key("minibatch_shards"), 2, "parts",
                          "Parts of each minibatch whose gradients are computed in parallel and "
                          "summed (logical, like train.workers: results depend on it, not on "
-                         "--threads; not an RLlib key)")
+                         "--threads; not an RLlib key; ppo and ppo-large, not ppo-lstm)")
                  .at_least(1));
   schema.add(
       integer_key(key("num_epochs"), 30, "epochs", "SGD passes over each batch").at_least(1));

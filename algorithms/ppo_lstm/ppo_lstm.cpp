@@ -15,6 +15,7 @@
 #include "core/nn/grad_clip.h"
 #include "core/nn/parameter_io.h"
 #include "core/registry.h"
+#include "core/train/rng_io.h"
 
 namespace uavmarl {
 namespace {
@@ -272,18 +273,14 @@ void PpoLstm::learn_minibatch(std::span<const int> picked, RecurrentLossTerms& s
 void PpoLstm::save(h5::Location group) const {
   nn::save_parameters(h5::require_group(group, "parameters"), net_.params);
   nn::save_adam_state(h5::require_group(group, "adam"), adam_);
-  const auto& state = rng_.state();
-  h5::write_array<uint64_t>(group, "rng_state", state.data(), {state.size()});
+  save_rng(group, "rng_state", rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
 }
 
 void PpoLstm::load(h5::Location group) {
   nn::load_parameters(h5::open_group(group, "parameters"), net_.params);
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
-  const auto state = h5::read_array<uint64_t>(group, "rng_state");
-  Rng::State s{};
-  std::copy_n(state.data.begin(), std::min(state.data.size(), s.size()), s.begin());
-  rng_.set_state(s);
+  load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
 }
 

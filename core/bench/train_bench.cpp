@@ -10,16 +10,17 @@
 namespace uavmarl {
 namespace {
 
-// The paper's configuration, as far as it changes speed.
+// The paper's configuration, as far as it changes speed: as experiments/paper/paper.ini,
+// its 512-256-128 MLP replaces RLlib's default fcnet (256-256) wherever a hidden key has
+// that default (ppo-lstm's trunk is ppo.hidden; ppo-large keeps its own 512-512-256).
 config::Config paper_config(const config::Config& base, const std::string& algorithm) {
   config::Config c = base;
   const std::string_view origin = "bench train";
   c.set("train.algo", algorithm, origin);
   c.set("train.count_steps_by", "agent_steps", origin);
-  std::string section = algorithm;
-  for (char& ch : section) ch = ch == '-' ? '_' : ch;
   for (const auto& key : c.schema().keys()) {
-    if (key.name == section + ".hidden" && c.is_default(key.name)) {
+    if (key.name.ends_with(".hidden") && c.is_default(key.name) &&
+        c.get_text(key.name) == "256,256") {
       c.set(key.name, "512,256,128", origin);
     }
   }

@@ -1,7 +1,7 @@
 // `uavmarl bench train`: end-to-end training throughput, sampling and learning together,
 // in agent steps per second: each algorithm trains on the Brussels default at the bench's
 // fleet size with the paper's overrides (steps counted per UAV action, hidden 512-256-128
-// where the algorithm has a `hidden` key), iterations back to back until
+// in place of RLlib's default 256-256), iterations back to back until
 // bench.train_seconds pass, median of bench.repeats runs, on all threads. The ratio is to
 // PPO measured in the same run (issue target: APPO and IMPALA at least 3x PPO).
 #pragma once

@@ -124,10 +124,11 @@ TrainJobResult run_session(const RunPlan& plan, h5::AtomicOutputFile& out, Algor
     out.keep_partial();
     result.end = JobEnd::kFailed;
     result.message = "training stopped: non-finite " + loop.message +
-                     " (lower the learning rate or clip gradients); the last good checkpoint, "
-                     "iteration " +
-                     std::to_string(good) + ", is kept in " + quoted(checkpoint_path) +
-                     " and the curve in " + quoted(out.partial_path());
+                     "; the last good checkpoint, iteration " + std::to_string(good) +
+                     ", is kept in " + quoted(checkpoint_path) + " and the curve in " +
+                     quoted(out.partial_path()) +
+                     "; resuming would repeat the same computation: start again with a lower "
+                     "learning rate or gradient clipping (--overwrite)";
     return result;
   }
   checkpoint();
@@ -162,6 +163,9 @@ void refuse_interrupted_run(const fs::path& result_path) {
   const fs::path checkpoint = checkpoint_path_for(result_path);
   const fs::path partial = partial_path_for(result_path);
   if (!file_exists(checkpoint) && !file_exists(partial)) return;
+  // A finished result beside them: leftovers of a kill between its rename and the clean-up;
+  // the output check that follows refuses the existing result.
+  if (file_exists(result_path)) return;
   const int64_t iteration = checkpoint_iteration(result_path);
   const std::string what = iteration >= 0
                                ? quoted(checkpoint) + " holds an interrupted run (iteration " +
@@ -210,7 +214,7 @@ TrainJobResult run_train_job(const TrainJob& job) {
 
 TrainJobResult resume_train_job(const TrainJob& job, const config::Schema& schema) {
   const fs::path& result_path = job.out_path;
-  if (file_exists(result_path)) {
+  if (file_exists(result_path) && job.existing == h5::ExistingFile::kRefuse) {
     throw UsageError("--resume: " + quoted(result_path) +
                      " is a finished run (trained and evaluated); there is nothing to resume");
   }
@@ -243,7 +247,7 @@ TrainJobResult resume_train_job(const TrainJob& job, const config::Schema& schem
                      std::to_string(rows.num_rows()) + " rows for " +
                      std::to_string(progress.iterations) + " iterations");
   }
-  h5::AtomicOutputFile out(result_path, h5::ExistingFile::kRefuse);
+  h5::AtomicOutputFile out(result_path, job.existing);
   write_run_metadata(out.file(), plan->metadata);
   h5::write_string_attr(out.file(), "resumed_by", job.command_line);
   h5::write_int_attr(out.file(), "resumed_at_iteration", progress.iterations);

@@ -54,7 +54,9 @@ std::filesystem::path result_path_of(const std::filesystem::path& any_run_file);
 
 // Continues the run whose result is job.out_path from its NAME.h5.ckpt, with the
 // configuration stored there (job.config is ignored; job.threads and job.progress apply).
-// Throws UsageError when the run has finished (NAME.h5 exists) or has no checkpoint.
+// Throws UsageError when the run has finished (NAME.h5 exists, unless job.existing is
+// kReplace: a run started with --overwrite over a finished one replaces it at its end) or
+// has no checkpoint.
 TrainJobResult resume_train_job(const TrainJob& job, const config::Schema& schema);
 
 // The iteration of NAME.h5.ckpt, or -1 when there is none or it cannot be read.

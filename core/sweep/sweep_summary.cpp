@@ -135,10 +135,19 @@ h5::Table summary_table(const std::vector<SweepCell>& cells, const SweepSpec& sp
 
     CellState state = CellState::kTodo;
     if (file_exists(cell.path)) {
-      state = CellState::kDone;
-      const h5::File file = h5::File::open_read_only(cell.path);
-      read_eval_metrics(file, eval_values);
-      read_curve_metrics(file, curve_values);
+      // One damaged file (another shard's, or one --overwrite is about to replace) must
+      // not cost the whole summary: it is listed as unreadable, without metrics.
+      try {
+        const h5::File file = h5::File::open_read_only(cell.path);
+        read_eval_metrics(file, eval_values);
+        read_curve_metrics(file, curve_values);
+        state = CellState::kDone;
+      } catch (const std::exception&) {
+        for (double* v : eval_values) *v = kMissing;
+        for (double* v : curve_values) *v = kMissing;
+        status.push_back("unreadable");
+        continue;
+      }
     } else if (cell.kind == CellKind::kLearning) {
       const int64_t iteration = checkpoint_iteration(cell.path);
       if (iteration >= 0) {
