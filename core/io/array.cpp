@@ -36,12 +36,13 @@ std::size_t element_count(const std::vector<hsize_t>& dims) {
 }
 
 void write_array_data(Location loc, std::string_view name, const void* data,
-                      const std::vector<hsize_t>& dims, hid_t native_type, hid_t stored_type) {
+                      const std::vector<hsize_t>& dims, hid_t native_type, hid_t stored_type,
+                      ArrayLayout layout) {
   const std::string label = "array " + child_name(loc.id(), name);
   const std::size_t count = element_count(dims);
   if (count > 0 && data == nullptr) throw std::invalid_argument(label + " has no data");
   Handle space = make_array_space(dims, label);
-  const bool chunked = count > 0 && !dims.empty();
+  const bool chunked = count > 0 && !dims.empty() && layout == ArrayLayout::kCompressed;
   Handle creation = chunked
                         ? make_compressed_layout(
                               choose_chunk(dims, H5Tget_size(stored_type), kArrayChunkBytes), label)

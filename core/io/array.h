@@ -26,9 +26,15 @@ struct Array {
 // Element count of DIMS (1 for a scalar); throws std::invalid_argument if it overflows.
 std::size_t element_count(const std::vector<hsize_t>& dims);
 
+// How an array is laid out on disk: trajectories compress well; network weights and
+// optimizer moments hardly do, and a checkpoint is written every few seconds, so those are
+// stored contiguous (gzip made a checkpoint of the paper's network take ~130 ms).
+enum class ArrayLayout { kCompressed, kContiguous };
+
 // Type-erased implementations behind the templates below.
 void write_array_data(Location loc, std::string_view name, const void* data,
-                      const std::vector<hsize_t>& dims, hid_t native_type, hid_t stored_type);
+                      const std::vector<hsize_t>& dims, hid_t native_type, hid_t stored_type,
+                      ArrayLayout layout = ArrayLayout::kCompressed);
 // The dims of DATASET after checking its stored type matches NATIVE_TYPE (class, size, sign).
 std::vector<hsize_t> checked_array_dims(const Dataset& dataset, hid_t native_type,
                                         std::string_view wanted);
@@ -36,11 +42,12 @@ void read_array_data(const Dataset& dataset, hid_t native_type, void* data);
 
 // Creates dataset NAME (and missing parent groups) under LOC holding the product of DIMS
 // values from DATA (which may be null when that product is 0). Compressed and chunked
-// when non-empty; an empty DIMS writes a scalar.
+// when non-empty (unless LAYOUT says contiguous); an empty DIMS writes a scalar.
 template <Numeric T>
 void write_array(Location loc, std::string_view name, const T* data,
-                 const std::vector<hsize_t>& dims) {
-  write_array_data(loc, name, data, dims, NumericType<T>::native(), NumericType<T>::stored());
+                 const std::vector<hsize_t>& dims, ArrayLayout layout = ArrayLayout::kCompressed) {
+  write_array_data(loc, name, data, dims, NumericType<T>::native(), NumericType<T>::stored(),
+                   layout);
 }
 
 // As above; DATA's size must equal the product of DIMS.

@@ -40,7 +40,7 @@ void write_tensor(h5::Location group, const std::string& name, const Matrix<S>& 
   const RowMajorMatrix<S> row_major = m;
   const std::vector<hsize_t> dims = dims_of(m);
   if (!h5::exists(group, name)) {
-    h5::write_array<S>(group, name, row_major.data(), dims);
+    h5::write_array<S>(group, name, row_major.data(), dims, h5::ArrayLayout::kContiguous);
     return;
   }
   const h5::Dataset dataset = h5::open_dataset(group, name);
