@@ -1,5 +1,7 @@
 #include "algorithms/common/gae.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace uavmarl {
@@ -20,6 +22,16 @@ void compute_gae(std::span<const float> rewards, std::span<const float> values,
     advantages[k] = static_cast<float>(running);
     value_targets[k] = static_cast<float>(running + values[k]);
   }
+}
+
+void standardize_advantages(std::span<float> advantages) {
+  const double n = static_cast<double>(advantages.size());
+  double sum = 0.0, squares = 0.0;
+  for (float a : advantages) sum += a;
+  const double mean = sum / n;
+  for (float a : advantages) squares += (a - mean) * (a - mean);
+  const double scale = 1.0 / std::max(1e-4, std::sqrt(squares / n));
+  for (float& a : advantages) a = static_cast<float>((a - mean) * scale);
 }
 
 }  // namespace uavmarl

@@ -85,13 +85,6 @@ void Rollout::compute_gae(double gamma, double lambda) {
   }
 }
 
-void Rollout::standardize_advantages() {
-  double sum = 0.0, squares = 0.0;
-  for (float a : advantages_) sum += a;
-  const double mean = sum / samples_;
-  for (float a : advantages_) squares += (a - mean) * (a - mean);
-  const double scale = 1.0 / std::max(1e-4, std::sqrt(squares / samples_));
-  for (float& a : advantages_) a = static_cast<float>((a - mean) * scale);
-}
+void Rollout::standardize_advantages() { uavmarl::standardize_advantages(advantages_); }
 
 }  // namespace uavmarl

@@ -30,12 +30,12 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/common/actor_critic.h"
 #include "algorithms/common/actor_pool.h"
 #include "algorithms/common/rollout_fragment.h"
 #include "algorithms/common/weight_broadcast.h"
 #include "algorithms/impala/impala_config.h"
 #include "algorithms/impala/impala_loss.h"
-#include "algorithms/common/actor_critic.h"
 #include "core/algorithm.h"
 #include "core/nn/adam.h"
 #include "core/nn/categorical.h"
@@ -116,7 +116,7 @@ class Impala : public Algorithm {
 
   int obs_size_ = 0;
   int batch_fragments_ = 1;
-  int64_t fragments_consumed_ = 0;   // the lock-step schedule's position
+  int64_t fragments_consumed_ = 0;                 // the lock-step schedule's position
   std::unique_ptr<PolicyValueNet> bootstrap_net_;  // the same weights, its own buffers
   std::unique_ptr<WeightBroadcast> weights_;
   std::unique_ptr<ActorPool> actors_;

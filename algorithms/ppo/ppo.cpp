@@ -25,14 +25,6 @@ namespace {
 constexpr uint64_t kInitStream = 1, kSampleStream = 2, kEnvStream = 3;
 constexpr uint64_t kPolicyStream = 0x70706f;  // "ppo": the evaluation policy's own stream
 
-int fragment_for(const PpoConfig& c, const TrainSettings& t, int fleet) {
-  if (c.rollout_fragment_length > 0) return c.rollout_fragment_length;
-  const int64_t per_env = t.count_steps_by == StepCount::kEnvSteps
-                              ? c.train_batch_size / t.envs()
-                              : c.train_batch_size / (static_cast<int64_t>(t.envs()) * fleet);
-  return static_cast<int>(std::max<int64_t>(1, per_env));  // RLlib's "auto"
-}
-
 std::unique_ptr<PolicyValueNet> make_net(const TrainContext& context, const PpoConfig& config,
                                          const PpoVariant& variant) {
   const int obs_size = Env::observation_size(context.env);
@@ -52,7 +44,7 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
       net_(make_net(context, config_, variant)),
       adam_(net_->params()),
       envs_(context.env, context.scenario, train_.envs(), derive_seed(context.seed, kEnvStream)),
-      rollout_(envs_.agents(), fragment_for(config_, train_, context.env.fleet_size),
+      rollout_(envs_.agents(), ppo_fragment_length(config_, train_, context.env.fleet_size),
                envs_.observation_size()),
       kl_coeff_(config_.kl_coeff),
       obs_size_(envs_.observation_size()) {

@@ -1,5 +1,7 @@
 #include "algorithms/ppo/ppo_config.h"
 
+#include <algorithm>
+
 namespace uavmarl {
 
 void declare_ppo_keys(config::Schema& schema, const std::string& section,
@@ -66,5 +68,13 @@ void declare_ppo_keys(config::Schema& schema) {
 }
 
 PpoConfig ppo_config_from(const config::Config& config) { return ppo_config_from(config, "ppo"); }
+
+int ppo_fragment_length(const PpoConfig& c, const TrainSettings& t, int fleet_size) {
+  if (c.rollout_fragment_length > 0) return c.rollout_fragment_length;
+  const int64_t per_env = t.count_steps_by == StepCount::kEnvSteps
+                              ? c.train_batch_size / t.envs()
+                              : c.train_batch_size / (static_cast<int64_t>(t.envs()) * fleet_size);
+  return static_cast<int>(std::max<int64_t>(1, per_env));
+}
 
 }  // namespace uavmarl

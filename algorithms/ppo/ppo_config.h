@@ -14,6 +14,7 @@
 #include "algorithms/common/hidden_sizes.h"
 #include "core/config/config.h"
 #include "core/config/schema.h"
+#include "core/train/train_keys.h"
 
 namespace uavmarl {
 
@@ -40,6 +41,10 @@ struct PpoConfig {
 // and HIDDEN_HELP describe its network.
 void declare_ppo_keys(config::Schema& schema, const std::string& section,
                       const std::string& hidden_default, const std::string& hidden_help);
+// Steps per environment per iteration: ppo.rollout_fragment_length, or RLlib's "auto",
+// train_batch_size / environments (counted as train.count_steps_by), at least 1.
+int ppo_fragment_length(const PpoConfig& config, const TrainSettings& train, int fleet_size);
+
 PpoConfig ppo_config_from(const config::Config& config, const std::string& section);
 
 // `ppo`'s own keys: section "ppo", hidden 256,256.

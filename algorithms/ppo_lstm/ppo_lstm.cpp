@@ -22,16 +22,6 @@ namespace {
 
 constexpr uint64_t kInitStream = 1, kSampleStream = 2, kEnvStream = 3;
 
-// RLlib's rollout_fragment_length "auto", as ppo.cpp computes it (copied: it is private
-// there).
-int fragment_for(const PpoConfig& c, const TrainSettings& t, int fleet) {
-  if (c.rollout_fragment_length > 0) return c.rollout_fragment_length;
-  const int64_t per_env = t.count_steps_by == StepCount::kEnvSteps
-                              ? c.train_batch_size / t.envs()
-                              : c.train_batch_size / (static_cast<int64_t>(t.envs()) * fleet);
-  return static_cast<int>(std::max<int64_t>(1, per_env));
-}
-
 void write_state(h5::Location group, const char* name, const nn::Matrix<float>& state) {
   // Column a is agent a's state: row-major [agents, cell] is the same memory.
   h5::write_array<float>(group, name, state.data(),
@@ -66,7 +56,7 @@ PpoLstm::PpoLstm(const TrainContext& context)
       kl_coeff_(config_.ppo.kl_coeff),
       chunker_(0, 0, 1) {
   const PpoConfig& ppo = config_.ppo;
-  fragment_ = fragment_for(ppo, train_, context.env.fleet_size);
+  fragment_ = ppo_fragment_length(ppo, train_, context.env.fleet_size);
   agents_ = envs_.agents();
   obs_size_ = envs_.observation_size();
   cell_ = config_.cell_size;
@@ -206,12 +196,7 @@ void PpoLstm::compute_advantages() {
     compute_gae(span(rewards_), span(values_), span(next_values_), span(episode_end_),
                 config_.ppo.gamma, config_.ppo.lambda, span(advantages_), span(targets_));
   }
-  double sum = 0.0, squares = 0.0;
-  for (float a : advantages_) sum += a;
-  const double mean = sum / samples_;
-  for (float a : advantages_) squares += (a - mean) * (a - mean);
-  const double scale = 1.0 / std::max(1e-4, std::sqrt(squares / samples_));
-  for (float& a : advantages_) a = static_cast<float>((a - mean) * scale);
+  standardize_advantages(advantages_);
 }
 
 void PpoLstm::learn(IterationStats& stats) {

@@ -18,12 +18,6 @@ namespace fs = std::filesystem;
 
 std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 
-fs::path partial_path_for(const fs::path& final_path) {
-  fs::path partial = final_path;
-  partial += ".partial";
-  return partial;
-}
-
 void check_existing(const fs::path& final_path, ExistingFile existing) {
   std::error_code error;
   const fs::file_status status = fs::status(final_path, error);
@@ -63,6 +57,12 @@ fs::path prepare_output(const fs::path& final_path, ExistingFile existing) {
 }
 
 }  // namespace
+
+fs::path partial_path_for(const fs::path& final_path) {
+  fs::path partial = final_path;
+  partial += ".partial";
+  return partial;
+}
 
 AtomicOutputFile::AtomicOutputFile(fs::path final_path, File file)
     : final_path_(std::move(final_path)),

@@ -13,6 +13,9 @@ namespace uavmarl::h5 {
 
 enum class ExistingFile { kRefuse, kReplace };
 
+// FINAL_PATH.partial: where a result is written until it is complete.
+std::filesystem::path partial_path_for(const std::filesystem::path& final_path);
+
 class AtomicOutputFile {
  public:
   // Creates FINAL_PATH's directories and FINAL_PATH.partial (truncating a stale one).

@@ -22,12 +22,6 @@ namespace fs = std::filesystem;
 
 std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 
-fs::path partial_path_for(const fs::path& result_path) {
-  fs::path path = result_path;
-  path += ".partial";
-  return path;
-}
-
 bool file_exists(const fs::path& path) {
   std::error_code error;
   return fs::exists(path, error);
@@ -161,7 +155,7 @@ TrainJobResult run_session(const RunPlan& plan, h5::AtomicOutputFile& out, Algor
 
 void refuse_interrupted_run(const fs::path& result_path) {
   const fs::path checkpoint = checkpoint_path_for(result_path);
-  const fs::path partial = partial_path_for(result_path);
+  const fs::path partial = h5::partial_path_for(result_path);
   if (!file_exists(checkpoint) && !file_exists(partial)) return;
   // A finished result beside them: leftovers of a kill between its rename and the clean-up;
   // the output check that follows refuses the existing result.

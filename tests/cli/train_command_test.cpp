@@ -16,6 +16,7 @@
 #include "core/io/group.h"
 #include "core/io/table_io.h"
 #include "core/run/train_job.h"
+#include "tests/algorithms/tiny_world.h"
 #include "tests/support/background_run.h"
 #include "tests/support/run_command.h"
 
@@ -25,9 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-const std::string kTinyWorld = std::string("--config ") + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny_scenario.csv";
+using test::kTinyWorld;
 // 40 iterations of 500 environment steps, a checkpoint every 2.
 const std::string kRun = kTinyWorld +
                          " --algo ppo --ppo.hidden 32,32 --ppo.num_epochs 2 "
