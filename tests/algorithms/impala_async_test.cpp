@@ -18,6 +18,7 @@
 #include "core/io/table_io.h"
 #include "core/nn/parameter_set.h"
 #include "tests/algorithms/async_test_world.h"
+#include "tests/algorithms/tiny_world.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
@@ -74,9 +75,7 @@ TEST(ImpalaLockStep, CountingAgentStepsTakesFewerFragments) {
 }
 
 TEST(ImpalaLockStep, SameSeedSameCurveWithOneOrTwoThreads) {
-  const std::string world = std::string("--config ") + UAVMARL_SOURCE_DIR +
-                            "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
-                            "/tests/algorithms/data/tiny_scenario.csv";
+  const std::string& world = test::kTinyWorld;
   test::ScratchDir dir;
   for (const char* algo : {"impala", "appo"}) {
     for (const char* threads : {"1", "2"}) {

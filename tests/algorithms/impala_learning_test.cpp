@@ -9,14 +9,13 @@
 #include "core/io/attribute.h"
 #include "core/io/file.h"
 #include "core/io/group.h"
+#include "tests/algorithms/tiny_world.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
 namespace {
 
-const std::string kTinyWorld = std::string("--config ") + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny_scenario.csv";
+using test::kTinyWorld;
 
 double summary(const std::string& path, const std::string& attr) {
   auto file = h5::File::open_read_only(path);

@@ -19,14 +19,13 @@
 #include "core/io/file.h"
 #include "core/io/group.h"
 #include "core/io/table_io.h"
+#include "tests/algorithms/tiny_world.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
 namespace {
 
-const std::string kTinyWorld = std::string("--config ") + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny_scenario.csv";
+using test::kTinyWorld;
 const std::string kTinyLstm =
     " --algo ppo-lstm --ppo.lr 1e-3 --ppo.hidden 32 --ppo_lstm.cell_size 16 "
     "--ppo.vf_loss_coeff 0.01 --ppo.num_epochs 8 --ppo.train_batch_size 2000 "

@@ -19,6 +19,7 @@
 #include "core/io/group.h"
 #include "core/io/table_io.h"
 #include "core/run/train_job.h"
+#include "tests/algorithms/tiny_world.h"
 #include "tests/support/background_run.h"
 #include "tests/support/run_command.h"
 
@@ -28,9 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-const std::string kTinyWorld = std::string(" --config ") + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
-                               "/tests/algorithms/data/tiny_scenario.csv";
+const std::string kTinyWorld = " " + test::kTinyWorld;
 // 8 heuristic cells of the tiny world, a few milliseconds each.
 const std::string kHeuristic =
     "sweep" + kTinyWorld + " --algo greedy,random --fleet 2,3 --seeds 0-1 --episodes 3 --quiet";

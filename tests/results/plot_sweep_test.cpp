@@ -21,6 +21,7 @@
 #include "core/io/file.h"
 #include "core/io/group.h"
 #include "core/io/table_io.h"
+#include "tests/algorithms/tiny_world.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
@@ -31,12 +32,11 @@ using test::CommandResult;
 using test::ScratchDir;
 
 const std::string kSource = UAVMARL_SOURCE_DIR;
-const std::string kTinyWorld = "--config " + kSource + "/tests/algorithms/data/tiny.ini " +
-                               "--scenario " + kSource + "/tests/algorithms/data/tiny_scenario.csv";
+using test::kTinyWorld;
 const std::string kExperiment = "results/tiny";  // where --run.experiment tiny writes
 // PPO on the tiny world: 6 iterations of 500 environment steps, well under a second.
 const std::string kTinyPpo =
-    "--algo ppo --ppo.hidden 32,32 --ppo.num_epochs 2 --ppo.train_batch_size 500 "
+    "--ppo.hidden 32,32 --ppo.num_epochs 2 --ppo.train_batch_size 500 "
     "--train.workers 2 --train.envs_per_worker 2 --train.env_steps 3000";
 
 // Like test::run_uavmarl, for the Python script: Debian's interpreter, which has h5py.
@@ -76,32 +76,32 @@ struct Cell {
   std::vector<std::string> files;  // relative to the sweep folder, seed 0, 1, ...
 };
 
-std::string run_options(const Cell& cell) {
-  return cell.command == "train" ? kTinyPpo : "--policy " + cell.algorithm;
-}
-
-// The sweep, made once for the suite: PPO and the heuristics at fleet 2 and 3, some cells with
-// two seeds (a band, a mean over seeds), some with one (the file's own interval).
+// The sweep, made once for the suite by `uavmarl sweep`: PPO and the heuristics at fleet 2
+// and 3 with two seeds each (a band, a mean over seeds), plus one more fleet size with one
+// seed (the file's own interval) from a second sweep into the same kind of folder.
 class PlotSweep : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     sweep_ = std::make_unique<ScratchDir>();
-    cells_ = {{"train", "ppo", 2, {"ppo-n2-l0.2-s0.h5", "ppo-n2-l0.2-s1.h5"}},
-              {"train", "ppo", 3, {"ppo-n3-l0.2-s0.h5"}},
-              {"eval", "greedy", 2, {"greedy-n2-l0.2-s0.h5"}},
-              {"eval", "greedy", 3, {"greedy-n3-l0.2-s0.h5"}},
-              {"eval", "random", 2, {"random-n2-l0.2-s0.h5", "random-n2-l0.2-s1.h5"}},
-              {"eval", "random", 3, {"random-n3-l0.2-s0.h5"}}};
-    for (const auto& cell : cells_) {
-      for (size_t seed = 0; seed < cell.files.size(); ++seed) {
-        const auto r = test::run_uavmarl(cell.command + " " + kTinyWorld + " " + run_options(cell) +
-                                             " --fleet " + std::to_string(cell.fleet) + " --seed " +
-                                             std::to_string(seed) +
-                                             " --episodes 5 --run.experiment tiny --quiet",
-                                         sweep_->path());
-        ASSERT_EQ(r.exit_code, 0) << r.output;
-      }
-    }
+    const auto seeds = [](const std::string& algorithm, int fleet) {
+      const std::string stem = algorithm + "-n" + std::to_string(fleet) + "-l0.2-s";
+      return std::vector<std::string>{stem + "0.h5", stem + "1.h5"};
+    };
+    cells_ = {{"train", "ppo", 2, seeds("ppo", 2)},      {"train", "ppo", 3, seeds("ppo", 3)},
+              {"eval", "greedy", 2, seeds("greedy", 2)}, {"eval", "greedy", 3, seeds("greedy", 3)},
+              {"eval", "random", 2, seeds("random", 2)}, {"eval", "random", 3, seeds("random", 3)}};
+    const auto r = test::run_uavmarl("sweep --algo ppo,greedy,random --fleet 2,3 --seeds 0,1 " +
+                                         kTinyWorld + " " + kTinyPpo +
+                                         " --episodes 5 --run.experiment tiny --threads 2 --quiet",
+                                     sweep_->path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // A one-seed cell: its interval is the file's own.
+    const auto single = test::run_uavmarl("eval " + kTinyWorld +
+                                              " --policy greedy --fleet 4 --episodes 5 "
+                                              "--run.experiment tiny --quiet",
+                                          sweep_->path());
+    ASSERT_EQ(single.exit_code, 0) << single.output;
+    cells_.push_back({"eval", "greedy", 4, {"greedy-n4-l0.2-s0.h5"}});
     // Not cell files: the script must not read them (they would not open).
     for (const char* name : {"sweep.h5", "ppo-n2-l0.2-s0.h5.partial", "ppo-n2-l0.2-s0.h5.ckpt"}) {
       sweep_->write(kExperiment + "/" + name, "not HDF5");
