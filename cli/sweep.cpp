@@ -168,9 +168,17 @@ int run_sweep(const Args& args) {
   print_report(result, cells, timing);
   std::printf("summary: %s\n", quoted(sweep::summary_path(folder)).c_str());
   if (interrupt.requested()) {
-    std::fprintf(stderr,
-                 "uavmarl: sweep interrupted; finished cells are kept and learning cells keep "
-                 "their checkpoints: rerun the same command to continue\n");
+    if (overwrite) {
+      // --overwrite redoes every cell on each run, so "the same command" would start over.
+      std::fprintf(stderr,
+                   "uavmarl: sweep interrupted; the cells it finished are kept: rerun without "
+                   "--overwrite to continue (cells still holding the earlier configuration are "
+                   "then refused by name; --overwrite again redoes every cell)\n");
+    } else {
+      std::fprintf(stderr,
+                   "uavmarl: sweep interrupted; finished cells are kept and learning cells keep "
+                   "their checkpoints: rerun the same command to continue\n");
+    }
     return kExitInterrupted;
   }
   return result.count(sweep::CellEnd::kFailed) > 0 ? kExitRunFailed : kExitOk;
