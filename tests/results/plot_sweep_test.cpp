@@ -5,8 +5,6 @@
 // without result files or with an unreadable one.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -15,7 +13,6 @@
 #include <memory>
 #include <optional>
 #include <sstream>
-#include <stdexcept>
 
 #include "core/io/attribute.h"
 #include "core/io/file.h"
@@ -41,18 +38,8 @@ const std::string kTinyPpo =
 
 // Like test::run_uavmarl, for the Python script: Debian's interpreter, which has h5py.
 CommandResult run_plot_sweep(const std::string& arguments, const std::string& directory) {
-  const std::string command = "cd '" + directory + "' && /usr/bin/python3 '" + kSource +
-                              "/results/plot_sweep.py' " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
+  return test::run_shell("cd '" + directory + "' && /usr/bin/python3 '" + kSource +
+                         "/results/plot_sweep.py' " + arguments + " 2>&1");
 }
 
 std::string read_text(const std::string& path) {

@@ -13,8 +13,11 @@
 namespace uavmarl::test {
 
 CommandResult run_uavmarl(const std::string& arguments, const std::string& directory) {
-  const std::string command =
-      "cd '" + directory + "' && '" + std::string(UAVMARL_BINARY) + "' " + arguments + " 2>&1";
+  return run_shell("cd '" + directory + "' && '" + std::string(UAVMARL_BINARY) + "' " + arguments +
+                   " 2>&1");
+}
+
+CommandResult run_shell(const std::string& command) {
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);

@@ -11,6 +11,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
+// Runs COMMAND with /bin/sh and captures its stdout (add 2>&1 for stderr) and exit code.
+CommandResult run_shell(const std::string& command);
+
 // `arguments` is appended to the binary's path as shell words; runs in `directory`.
 CommandResult run_uavmarl(const std::string& arguments, const std::string& directory = ".");
 
