@@ -10,6 +10,25 @@
 
 namespace uavmarl {
 
+EvaluationOptions evaluation_options(const config::Config& config, const std::string& policy,
+                                     const std::atomic<bool>* stop, ProgressReporter* progress) {
+  const config::EvalSettings settings = config::eval_settings_from(config);
+  EvaluationOptions options;
+  options.episodes = static_cast<int>(settings.episodes);
+  options.record = static_cast<int>(settings.record_episodes);
+  options.seed = static_cast<uint64_t>(config::run_settings_from(config).seed);
+  options.stochastic = settings.stochastic;
+  options.stop = stop;
+  if (progress) {
+    options.on_progress = [progress, policy](int done, int total) {
+      progress->report("eval " + policy + ": " + std::to_string(done) + "/" +
+                           std::to_string(total) + " episodes",
+                       false);
+    };
+  }
+  return options;
+}
+
 EvalJobResult run_eval_job(const EvalJob& job) {
   const config::Config& config = *job.config;
   const EnvConfig env = env_config_from(config);
@@ -38,19 +57,8 @@ EvalJobResult run_eval_job(const EvalJob& job) {
   // Claim the output first: a refused or unwritable path fails before any work.
   h5::AtomicOutputFile out(result.out_path, job.existing);
 
-  EvaluationOptions options;
-  options.episodes = static_cast<int>(settings.episodes);
-  options.record = static_cast<int>(settings.record_episodes);
-  options.seed = static_cast<uint64_t>(run.seed);
-  options.stochastic = settings.stochastic;
-  options.stop = job.stop;
-  if (job.progress) {
-    options.on_progress = [&](int done, int total) {
-      job.progress->report("eval " + result.policy + ": " + std::to_string(done) + "/" +
-                               std::to_string(total) + " episodes",
-                           false);
-    };
-  }
+  const EvaluationOptions options =
+      evaluation_options(config, result.policy, job.stop, job.progress);
   result.eval =
       run_with_threads(job.threads, [&] { return evaluate(env, scenario, make_policy, options); });
   if (job.progress) job.progress->finish();

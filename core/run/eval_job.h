@@ -43,4 +43,10 @@ struct EvalJobResult {
 // before any episode runs.
 EvalJobResult run_eval_job(const EvalJob& job);
 
+// The evaluation eval.* and run.seed describe, stopping on STOP and reporting "eval
+// POLICY: done/total episodes" to PROGRESS (when not null): what an eval run and a training
+// run's final evaluation both play.
+EvaluationOptions evaluation_options(const config::Config& config, const std::string& policy,
+                                     const std::atomic<bool>* stop, ProgressReporter* progress);
+
 }  // namespace uavmarl

@@ -13,6 +13,7 @@
 #include "core/io/table_io.h"
 #include "core/results/eval_writer.h"
 #include "core/results/scenario_writer.h"
+#include "core/run/eval_job.h"
 #include "core/train/checkpoint_file.h"
 
 namespace uavmarl {
@@ -57,19 +58,8 @@ struct RunPlan {
 };
 
 EvaluationResult final_evaluation(const RunPlan& plan, const Algorithm& algorithm) {
-  EvaluationOptions options;
-  options.episodes = static_cast<int>(plan.eval.episodes);
-  options.record = static_cast<int>(plan.eval.record_episodes);
-  options.seed = plan.seed;
-  options.stochastic = plan.eval.stochastic;
-  options.stop = plan.job.stop;
-  if (plan.job.progress) {
-    options.on_progress = [&](int done, int total) {
-      plan.job.progress->report("eval " + plan.entry.name + ": " + std::to_string(done) + "/" +
-                                    std::to_string(total) + " episodes",
-                                false);
-    };
-  }
+  const EvaluationOptions options =
+      evaluation_options(plan.config, plan.entry.name, plan.job.stop, plan.job.progress);
   const PolicyFactory make_policy = [&](const PolicyContext& context) {
     return algorithm.make_policy(context.stochastic);
   };
