@@ -3,6 +3,7 @@
 // env_tasks.cpp and env_comm.cpp; the observation in observation.cpp.
 #include "core/env/env.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,8 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
   pending_by_depot_.resize(scenario_->depots().size());
   known_.resize(static_cast<size_t>(fleet_size_) * fleet_size_);
   rewards_.resize(fleet_size_);
+  step_rows_.resize(static_cast<size_t>(fleet_size_) * kRewardRowCount);
+  potential_before_.resize(fleet_size_);
   permutation_.resize(fleet_size_);
   cell_stamp_.assign(cells, 0);
   cell_count_.assign(cells, 0);
@@ -43,7 +46,7 @@ int Env::observation_size(const EnvConfig& config) {
   constexpr int kOwn = 5, kPerOther = 3, kPerPending = 9, kHeld = 6, kDepot = 2, kClinic = 2,
                 kGlobal = 3;
   return kOwn + kPerOther * (config.fleet_size - 1) + kPerPending * config.obs_pending_tasks +
-         kHeld + kDepot + kClinic + kGlobal;
+         kHeld + kDepot + kClinic + kGlobal + (config.obs_mission_progress ? 1 : 0);
 }
 
 void Env::reset(uint64_t seed) {
@@ -61,6 +64,8 @@ void Env::reset(uint64_t seed) {
     uav.battery_wh = config_.battery_wh;
     uav.task_id = -1;
     uav.grounded = false;
+    uav.delivered = 0;
+    uav.last_move = kStay;
     set_grounded_if_empty(uav);
   }
   tasks_.clear();
@@ -82,27 +87,54 @@ StepResult Env::step(std::span<const int8_t> actions, std::span<float> rewards) 
   }
   ++t_;  // 1
   std::fill(rewards_.begin(), rewards_.end(), 0.0);
+  std::fill(step_rows_.begin(), step_rows_.end(), 0.0);
+  const bool potential_shaping = config_.reward.shaping == Shaping::kPotential;
+  count_pending_by_depot();  // the state s the step starts from
+  if (potential_shaping) {
+    for (int i = 0; i < fleet_size_; ++i) potential_before_[i] = potential(i);
+  }
   move_uavs(actions);                  // 2
+  check_deadlines();                   // 4, before service (the 2026-12-16 correction)
   const bool serviced = serve_uavs();  // 3
-  check_deadlines();                   // 4
   update_inventories();                // 5
   arrive();                            // 6
   communicate();                       // 7
-  add_proximity_rewards();             // 8: rewards, termination (observations on demand)
+  count_pending_by_depot();            // 8: pending after this step's arrival
+  last_ = check_end();                 // termination decides Phi(s') = 0
+  if (potential_shaping) {
+    add_potential_shaping(last_.terminated);
+  } else {
+    add_proximity_rewards();
+  }
   metrics_.steps = t_;
   metrics_.mission_time_s += config_.step_s() + (serviced ? config_.service_s : 0.0);
   for (int i = 0; i < fleet_size_; ++i) {
     rewards[i] = static_cast<float>(rewards_[i]);
     metrics_.episode_return += rewards_[i];
   }
-  last_ = check_end();
+  finish_step_metrics();
   if (last_.done()) {
     metrics_.success = last_.success;
     metrics_.terminated = last_.terminated;
     metrics_.truncated = last_.truncated;
     metrics_.active_at_end = static_cast<int>(tasks_.size());
+    metrics_.delivered_per_uav_min = uavs_.front().delivered;
+    metrics_.delivered_per_uav_max = uavs_.front().delivered;
+    for (const Uav& uav : uavs_) {
+      metrics_.delivered_per_uav_min = std::min(metrics_.delivered_per_uav_min, uav.delivered);
+      metrics_.delivered_per_uav_max = std::max(metrics_.delivered_per_uav_max, uav.delivered);
+    }
   }
   return last_;
+}
+
+void Env::finish_step_metrics() {
+  const double* row = step_rows_.data();
+  for (int i = 0; i < fleet_size_; ++i, row += kRewardRowCount) {
+    for (int k = 0; k < kRewardRowCount; ++k) metrics_.reward_by_row[k] += row[k];
+    metrics_.holding_steps += uavs_[i].task_id >= 0 ? 1 : 0;
+    metrics_.idle_steps += stayed_[i];
+  }
 }
 
 StepResult Env::check_end() {

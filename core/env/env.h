@@ -11,6 +11,7 @@
 
 #include "core/env/env_config.h"
 #include "core/env/episode_metrics.h"
+#include "core/env/reward_rows.h"
 #include "core/env/rng.h"
 #include "core/env/scenario.h"
 #include "core/env/task.h"
@@ -28,6 +29,8 @@ struct Uav {
   double battery_wh = 0.0;
   int task_id = -1;  // held task, -1 when none
   bool grounded = false;
+  int delivered = 0;  // deliveries this episode
+  int last_move = 0;  // the effective action of the previous step (kStay when it stayed)
 };
 
 // What one UAV knows of another: last-known cell and the step it was seen.
@@ -100,6 +103,9 @@ class Env {
     return known_[observer * fleet_size_ + other];
   }
   const EpisodeMetrics& metrics() const { return metrics_; }
+  // The last step's reward of every UAV split by row, fleet_size x kRewardRowCount,
+  // row-major; a UAV's rows add up to its reward.
+  std::span<const double> step_reward_rows() const { return step_rows_; }
   const Rng& rng() const { return rng_; }
 
   // Checkpoints: the whole state between steps, and its restoration into an Env built
@@ -137,6 +143,13 @@ class Env {
   StepResult check_end();
 
   // Helpers.
+  void pay(int uav, RewardRow row, double reward) {
+    rewards_[uav] += reward;
+    step_rows_[static_cast<size_t>(uav) * kRewardRowCount + row_index(row)] += reward;
+  }
+  double potential(int uav) const;  // Phi_i of section 5a, from pending_by_depot_
+  void add_potential_shaping(bool terminal);
+  void finish_step_metrics();
   int create_task(int clinic, Urgency urgency, bool restock);
   void remove_task(int index);
   void penalise_violation(const Task& task, int holder);
@@ -156,7 +169,7 @@ class Env {
   };
   struct ObservationContext {
     float inv_w = 0, inv_h = 0, inv_max_steps = 0, inv_standard = 0;
-    float active_fraction = 0, pending_fraction = 0;
+    float active_fraction = 0, pending_fraction = 0, mission_progress = 0;
     int pending_count = 0;
     std::vector<PendingView> pending;  // capacity max_active
   };
@@ -179,8 +192,10 @@ class Env {
   std::vector<double> inventory_;
   std::vector<uint8_t> restock_open_;
   std::vector<int> pending_by_depot_;
-  std::vector<Sighting> known_;  // fleet_size x fleet_size
-  std::vector<double> rewards_;  // this step, per UAV
+  std::vector<Sighting> known_;           // fleet_size x fleet_size
+  std::vector<double> rewards_;           // this step, per UAV
+  std::vector<double> step_rows_;         // this step, per UAV and reward row
+  std::vector<double> potential_before_;  // Phi_i at the start of this step (potential shaping)
   std::vector<int> permutation_;
   std::vector<int> waiting_patients_;
   std::vector<uint32_t> cell_stamp_;  // conflict detection: stamp_ of the last visit

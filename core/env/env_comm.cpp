@@ -1,4 +1,4 @@
-// Step phase 7 and the proximity reward of phase 8. UAVs see each other only within
+// Step phase 7. UAVs see each other only within
 // comm.range_m (cell centres, Euclidean); with comm.relay, what one UAV knows spreads over
 // its connected component, so each member ends with the freshest sighting any member had.
 #include "core/env/env.h"
@@ -55,18 +55,6 @@ void Env::relay_knowledge() {
         if (component_[m] == root) known_[m * n + k] = best;
       }
     }
-  }
-}
-
-void Env::add_proximity_rewards() {
-  count_pending_by_depot();  // pending after this step's arrival
-  const RewardConfig& r = config_.reward;
-  for (int i = 0; i < fleet_size_; ++i) {
-    if (uavs_[i].task_id >= 0) continue;
-    const int d = nearest_pending_source_distance(uavs_[i].cell);
-    if (d < 0) continue;
-    const double closeness = 1.0 - static_cast<double>(d) / r.proximity_cells;
-    if (closeness > 0) rewards_[i] += r.proximity * closeness;
   }
 }
 

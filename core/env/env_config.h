@@ -11,6 +11,10 @@ namespace uavmarl {
 enum class Urgency : int { kCritical = 0, kUrgent = 1, kStandard = 2 };
 inline constexpr int kUrgencyCount = 3;
 
+// reward.shaping: the paper's table literally, or its three distance-based rows replaced by
+// a potential-based term (environment.md section 5a).
+enum class Shaping : int { kTable = 0, kPotential = 1 };
+
 struct RewardConfig {
   double delivery = 50.0;             // reward.delivery
   double critical_bonus = 20.0;       // reward.critical_bonus (on time only)
@@ -28,6 +32,8 @@ struct RewardConfig {
   double depot_visit = 2.0;           // reward.depot_visit
   double move_cost = -0.001;          // reward.move_cost
   double idle = -0.01;                // reward.idle (stay off a depot)
+  Shaping shaping = Shaping::kTable;  // reward.shaping
+  double shaping_gamma = 0.99;        // reward.shaping_gamma: the learner's discount
 };
 
 struct EnvConfig {
@@ -74,9 +80,11 @@ struct EnvConfig {
   // Episode end (section 6).
   int tasks_to_complete = 15;  // mission.tasks_to_complete
   int max_steps = 200;         // mission.max_steps
+  bool wind_down = true;       // mission.wind_down: no pickup once the quota is delivered
 
   // Observation (section 7).
-  int obs_pending_tasks = 1;  // obs.pending_tasks
+  int obs_pending_tasks = 1;          // obs.pending_tasks
+  bool obs_mission_progress = false;  // obs.mission_progress: (delivered + held) / quota
 
   // Step duration dt = cell_m / speed_mps (8 s by default).
   double step_s() const { return cell_m / speed_mps; }

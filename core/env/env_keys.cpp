@@ -30,6 +30,9 @@ Value to_value(int field) { return std::int64_t{field}; }
 Value to_value(double field) { return field; }
 Value to_value(bool field) { return field; }
 Value to_value(const std::string& field) { return field; }
+Value to_value(Shaping field) {
+  return std::string(field == Shaping::kPotential ? "potential" : "table");
+}
 
 void assign(int& field, const Value& value) {
   field = static_cast<int>(std::get<std::int64_t>(value));
@@ -37,6 +40,9 @@ void assign(int& field, const Value& value) {
 void assign(double& field, const Value& value) { field = std::get<double>(value); }
 void assign(bool& field, const Value& value) { field = std::get<bool>(value); }
 void assign(std::string& field, const Value& value) { field = std::get<std::string>(value); }
+void assign(Shaping& field, const Value& value) {  // the schema admits only the two words
+  field = std::get<std::string>(value) == "potential" ? Shaping::kPotential : Shaping::kTable;
+}
 
 // `access(env)` returns a reference to the field, for a const or a mutable EnvConfig. The
 // key's default is the field's default in EnvConfig{}, so it is written down only once.
@@ -231,6 +237,16 @@ void add_reward_fields(std::vector<EnvField>& fields) {
              &RewardConfig::depot_visit);
   add_reward(fields, "move_cost", "", "Each move", &RewardConfig::move_cost);
   add_reward(fields, "idle", "", "Each stay off a depot cell", &RewardConfig::idle);
+  fields.push_back(bind_reward(
+      config::choice_key("reward.shaping", "", {"table", "potential"},
+                         "table: the three distance rows as in the paper's table; potential: "
+                         "they are replaced by gamma Phi(s') - Phi(s) (core/env/RULES.md 5a)"),
+      &RewardConfig::shaping));
+  fields.push_back(bind_reward(real("reward.shaping_gamma", "",
+                                    "gamma of the potential term; the learner's discount "
+                                    "(training refuses another value)")
+                                   .in_range(0, 1),
+                               &RewardConfig::shaping_gamma));
 }
 
 void add_episode_fields(std::vector<EnvField>& fields) {
@@ -241,10 +257,18 @@ void add_episode_fields(std::vector<EnvField>& fields) {
   fields.push_back(
       bind(integer("mission.max_steps", "steps", "Episode time-out (truncation)").at_least(1),
            &EnvConfig::max_steps));
+  fields.push_back(bind(flag("mission.wind_down",
+                             "Once tasks_to_complete are delivered, take no new task; success "
+                             "when the held ones are delivered (false: pickups go on)"),
+                        &EnvConfig::wind_down));
   fields.push_back(bind(integer("obs.pending_tasks", "tasks",
                                 "Nearest pending tasks in each observation (zero-filled)")
                             .at_least(1),
                         &EnvConfig::obs_pending_tasks));
+  fields.push_back(bind(flag("obs.mission_progress",
+                             "Append (deliveries done + tasks held) / tasks_to_complete to "
+                             "each observation"),
+                        &EnvConfig::obs_mission_progress));
 }
 
 std::vector<EnvField> make_env_fields() {

@@ -11,6 +11,7 @@ namespace {
 
 constexpr int kDx[kActionCount] = {0, 0, 0, 1, -1};
 constexpr int kDy[kActionCount] = {0, 1, -1, 0, 0};
+constexpr int kOpposite[kActionCount] = {kStay, kSouth, kNorth, kWest, kEast};
 
 }  // namespace
 
@@ -32,7 +33,8 @@ int Env::nearest_pending_source_distance(Cell from) const {
 }
 
 void Env::move_uavs(std::span<const int8_t> actions) {
-  count_pending_by_depot();  // targets are those at the start of the step
+  // Targets are those at the start of the step (pending_by_depot_, counted by step()).
+  const bool table_shaping = config_.reward.shaping == Shaping::kTable;
   const RewardConfig& r = config_.reward;
   const double half_payload = config_.payload_max / 2.0;
   for (int i = 0; i < fleet_size_; ++i) {
@@ -49,9 +51,12 @@ void Env::move_uavs(std::span<const int8_t> actions) {
     const bool moves = !uav.grounded && action != kStay && on_grid;
     stayed_[i] = !moves;
     if (!moves) {
-      if (scenario_->depot_at(uav.cell) < 0) rewards_[i] += r.idle;
+      if (scenario_->depot_at(uav.cell) < 0) pay(i, RewardRow::kIdle, r.idle);
+      uav.last_move = kStay;
       continue;
     }
+    metrics_.undo_moves += uav.last_move == kOpposite[action] ? 1 : 0;
+    uav.last_move = action;
     const Cell before = uav.cell;
     int distance_before = -1;
     int distance_after = -1;
@@ -67,15 +72,18 @@ void Env::move_uavs(std::span<const int8_t> actions) {
     uav.battery_wh -= config_.move_wh;
     metrics_.energy_wh += config_.move_wh;
     metrics_.distance_km += config_.cell_m / 1000.0;
-    rewards_[i] += r.move_cost;
+    pay(i, RewardRow::kMoveCost, r.move_cost);
     // Branch-free: under a random policy whether a move gets closer is a coin toss, and
-    // a mispredicted branch here cost more than the arithmetic.
-    const int reduction = distance_before >= 0 ? std::max(0, distance_before - distance_after) : 0;
+    // a mispredicted branch here cost more than the arithmetic. Under potential shaping
+    // the two distance rows are replaced by the potential term (env_shaping.cpp).
+    const int reduction =
+        table_shaping && distance_before >= 0 ? std::max(0, distance_before - distance_after) : 0;
     const bool progressed = reduction > 0 && uav.task_id >= 0;
     const bool visits_depot = scenario_->depot_at(next) >= 0 && scenario_->depot_at(before) < 0 &&
                               uav.payload <= half_payload;
-    rewards_[i] += r.distance_reduction * reduction + (progressed ? r.progress : 0.0) +
-                   (visits_depot ? r.depot_visit : 0.0);
+    pay(i, RewardRow::kDistanceReduction, r.distance_reduction * reduction);
+    pay(i, RewardRow::kProgress, progressed ? r.progress : 0.0);
+    pay(i, RewardRow::kDepotVisit, visits_depot ? r.depot_visit : 0.0);
     set_grounded_if_empty(uav);
   }
   // Conflicts: every cell holding two or more UAVs after the moves, once per step.

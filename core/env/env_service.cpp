@@ -28,7 +28,8 @@ void Env::refill(int i) {
   if (!stayed_[i] || uav.payload >= config_.payload_max) return;
   if (scenario_->depot_at(uav.cell) < 0) return;
   uav.payload = config_.payload_max;
-  rewards_[i] += config_.reward.refill;
+  ++metrics_.refills;
+  pay(i, RewardRow::kRefill, config_.reward.refill);
 }
 
 namespace {
@@ -51,6 +52,8 @@ bool picks_before(const Task& a, const Task& b) {
 bool Env::pick_up(int i) {
   Uav& uav = uavs_[i];
   if (uav.payload < 1) return false;
+  // Wind-down (section 6): once the quota is delivered the mission takes no new task.
+  if (config_.wind_down && metrics_.delivered >= config_.tasks_to_complete) return false;
   const int depot = scenario_->depot_at(uav.cell);
   if (depot < 0) return false;
   Task* best = nullptr;
@@ -63,8 +66,11 @@ bool Env::pick_up(int i) {
   uav.task_id = best->id;
   uav.payload -= 1;
   pay_service(uav, config_.service_wh, metrics_);
-  rewards_[i] += config_.reward.pickup;
-  if (best->urgency != Urgency::kStandard) rewards_[i] += config_.reward.priority_claim;
+  ++metrics_.pickups;
+  pay(i, RewardRow::kPickup, config_.reward.pickup);
+  if (best->urgency != Urgency::kStandard) {
+    pay(i, RewardRow::kClaim, config_.reward.priority_claim);
+  }
   if (record_tasks_) {
     task_log_[best->id].picked_up_step = t_;
     task_log_[best->id].holder = i;
@@ -83,18 +89,18 @@ bool Env::deliver(int i) {
   const Task& task = *it;
   const RewardConfig& r = config_.reward;
   const bool on_time = t_ <= task.deadline_step;
-  double reward = r.delivery;
+  pay(i, RewardRow::kDelivery, r.delivery);
   if (on_time) {
-    if (task.urgency == Urgency::kCritical) reward += r.critical_bonus;
-    if (task.urgency == Urgency::kUrgent) reward += r.urgent_bonus;
-    reward += r.early * (task.deadline_step - t_) / config_.deadline(task.urgency);
+    if (task.urgency == Urgency::kCritical) pay(i, RewardRow::kBonus, r.critical_bonus);
+    if (task.urgency == Urgency::kUrgent) pay(i, RewardRow::kBonus, r.urgent_bonus);
+    pay(i, RewardRow::kEarly, r.early * (task.deadline_step - t_) / config_.deadline(task.urgency));
     ++metrics_.delivered_on_time;
     ++metrics_.on_time_by_urgency[static_cast<int>(task.urgency)];
   } else {
     ++metrics_.delivered_late;
   }
-  rewards_[i] += reward;
   ++metrics_.delivered;
+  ++uav.delivered;
   metrics_.latency_steps_sum += t_ - task.created_step;
   inventory_[clinic] += task.restock ? config_.restock_units : config_.units_per_delivery;
   if (task.restock) restock_open_[clinic] = 0;

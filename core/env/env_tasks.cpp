@@ -46,16 +46,18 @@ bool Env::feasible_on_time(const Task& task) const {
 
 void Env::penalise_violation(const Task& task, int holder) {
   const RewardConfig& r = config_.reward;
-  double penalty = r.deadline_violation;
-  if (task.urgency == Urgency::kCritical) {
-    penalty += r.mortality;
-    if (task.patient_alive) ++metrics_.deaths;
-  }
+  const bool critical = task.urgency == Urgency::kCritical;
+  if (critical && task.patient_alive) ++metrics_.deaths;
+  const double mortality = critical ? r.mortality : 0.0;
   if (holder >= 0) {
-    rewards_[holder] += penalty;
-  } else {  // nobody is to blame for a pending task: split over the fleet
-    const double share = penalty / fleet_size_;
-    for (double& reward : rewards_) reward += share;
+    pay(holder, RewardRow::kViolation, r.deadline_violation);
+    pay(holder, RewardRow::kMortality, mortality);
+    return;
+  }
+  // Nobody is to blame for a pending task: split over the fleet.
+  for (int i = 0; i < fleet_size_; ++i) {
+    pay(i, RewardRow::kViolation, r.deadline_violation / fleet_size_);
+    pay(i, RewardRow::kMortality, mortality / fleet_size_);
   }
 }
 

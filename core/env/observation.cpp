@@ -1,7 +1,7 @@
 // The observation of one UAV (environment.md section 7), written straight into the
 // caller's buffer: float32, coordinates divided by the grid size. Layout:
 //   own (5) | others 3 x (N-1) | k pending tasks 9 x k | held task (6) | nearest depot (2) |
-//   nearest clinic (2) | global (3)
+//   nearest clinic (2) | global (3) | mission progress (1, with obs.mission_progress)
 // What every UAV's observation shares (the pending tasks, the scales) is gathered once
 // per call into buffers sized at construction, so nothing here allocates.
 #include <algorithm>
@@ -57,6 +57,9 @@ void Env::gather_observation_context() const {
   c.active_fraction = static_cast<float>(active) / static_cast<float>(config_.max_active);
   c.pending_fraction =
       active > 0 ? static_cast<float>(c.pending_count) / static_cast<float>(active) : 0.0f;
+  const int held = active - c.pending_count;
+  c.mission_progress =
+      static_cast<float>(metrics_.delivered + held) / static_cast<float>(config_.tasks_to_complete);
 }
 
 void Env::write_observations(std::span<float> out) const {
@@ -176,6 +179,7 @@ void Env::write_observation_in_context(int i, float* out) const {
   out[0] = c.active_fraction;
   out[1] = c.pending_fraction;
   out[2] = static_cast<float>(t_) * c.inv_max_steps;
+  if (config_.obs_mission_progress) out[3] = c.mission_progress;
 }
 
 }  // namespace uavmarl

@@ -10,9 +10,10 @@
 //   counters             int64 [E, 3]      step, next_task_id, stamp
 //   last                 int64 [E, 3]      the last StepResult
 //   metrics_seed         uint64 [E]
-//   metrics_counts       int64 [E, 23]     the integer fields of EpisodeMetrics
-//   metrics_reals        float64 [E, 4]    its real fields
-//   uavs                 int64 [E, N, 5]   x, y, payload, task_id, grounded
+//   metrics_counts       int64 [E, *]      the integer and flag fields of EpisodeMetrics
+//   metrics_reals        float64 [E, *]    its real fields (for_each_metric_field's order)
+//   uavs                 int64 [E, N, 7]   x, y, payload, task_id, grounded, delivered,
+//                                          last_move
 //   uav_battery_wh       float64 [E, N]
 //   task_count           int64 [E]
 //   tasks                int64 [E, M, 10]  the active tasks, creation order, zero-padded
@@ -26,6 +27,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "core/config/config.h"
@@ -39,45 +41,64 @@
 namespace uavmarl {
 namespace {
 
-constexpr std::string_view kFormat = "uavmarl.vec_env_state/1";
+constexpr std::string_view kFormat = "uavmarl.vec_env_state/2";
 
 // A field added to one of these structs must be saved and loaded here too; these sizes
 // make the build fail until it is (update them with the tables below).
-static_assert(sizeof(Uav) == 32, "Uav changed: update kUavColumns in vec_env_state.cpp");
+static_assert(sizeof(Uav) == 40, "Uav changed: update kUavColumns in vec_env_state.cpp");
 static_assert(sizeof(Task) == 32, "Task changed: update kTaskColumns in vec_env_state.cpp");
 static_assert(sizeof(Sighting) == 12, "Sighting changed: update kKnownColumns");
 static_assert(sizeof(StepResult) == 3, "StepResult changed: update kLastColumns");
-static_assert(sizeof(EpisodeMetrics) == 136,
-              "EpisodeMetrics changed: update kMetricsCounts/kMetricsReals in vec_env_state.cpp");
 static_assert(sizeof(EnvState) == 48 + sizeof(EpisodeMetrics) + 5 * 24,
               "EnvState changed: save and load the new member in vec_env_state.cpp");
 
 constexpr const char* kCounterColumns = "step,next_task_id,stamp";
 constexpr const char* kLastColumns = "terminated,truncated,success";
-constexpr const char* kMetricsCounts =
-    "steps,tasks_created,tasks_dropped,restocks_created,delivered,delivered_on_time,"
-    "delivered_late,expired,active_at_end,deaths,on_time_feasible,created_critical,"
-    "created_urgent,created_standard,on_time_critical,on_time_urgent,on_time_standard,"
-    "latency_steps_sum,conflicts,comm_contacts,success,terminated,truncated";
-constexpr const char* kMetricsReals = "mission_time_s,episode_return,distance_km,energy_wh";
-constexpr const char* kUavColumns = "x,y,payload,task_id,grounded";
+constexpr const char* kUavColumns = "x,y,payload,task_id,grounded,delivered,last_move";
 constexpr const char* kTaskColumns =
     "id,source_depot,target_clinic,urgency,created_step,deadline_step,holder,late,restock,"
     "patient_alive";
 constexpr const char* kKnownColumns = "x,y,step";
 
-constexpr int kCounterWidth = 3, kLastWidth = 3, kMetricsCountWidth = 23, kMetricsRealWidth = 4,
-              kUavWidth = 5, kTaskWidth = 10, kKnownWidth = 3;
+constexpr int kCounterWidth = 3, kLastWidth = 3, kUavWidth = 7, kTaskWidth = 10, kKnownWidth = 3;
+
+// EpisodeMetrics, driven by its one field list (for_each_metric_field): integer and flag
+// fields go to metrics_counts, real ones to metrics_reals, in the list's order.
+struct MetricsLayout {
+  std::string counts, reals;  // comma-separated column names
+  int count_width = 0, real_width = 0;
+};
+
+const MetricsLayout& metrics_layout() {
+  static const MetricsLayout layout = [] {
+    MetricsLayout l;
+    const EpisodeMetrics m;
+    for_each_metric_field(m, [&]<class T>(std::string_view name, const T&) {
+      std::string& columns = std::is_floating_point_v<T> ? l.reals : l.counts;
+      int& width = std::is_floating_point_v<T> ? l.real_width : l.count_width;
+      columns += (columns.empty() ? "" : ",") + std::string(name);
+      ++width;
+    });
+    return l;
+  }();
+  return layout;
+}
 
 // Each table's column list is written as an attribute named after its dataset.
 struct Table {
   const char* dataset;
-  const char* columns;
+  std::string columns;
 };
-constexpr Table kTables[] = {
-    {"counters", kCounterColumns},    {"last", kLastColumns}, {"metrics_counts", kMetricsCounts},
-    {"metrics_reals", kMetricsReals}, {"uavs", kUavColumns},  {"tasks", kTaskColumns},
-    {"known", kKnownColumns}};
+const std::vector<Table>& tables() {
+  static const std::vector<Table> list = {{"counters", kCounterColumns},
+                                          {"last", kLastColumns},
+                                          {"metrics_counts", metrics_layout().counts},
+                                          {"metrics_reals", metrics_layout().reals},
+                                          {"uavs", kUavColumns},
+                                          {"tasks", kTaskColumns},
+                                          {"known", kKnownColumns}};
+  return list;
+}
 
 std::string columns_attr(const char* dataset) { return std::string(dataset) + "_columns"; }
 
@@ -184,69 +205,30 @@ struct Narrow {
 };
 
 void pack_metrics(const EpisodeMetrics& m, int64_t* counts, double* reals) {
-  const int64_t values[kMetricsCountWidth] = {m.steps,
-                                              m.tasks_created,
-                                              m.tasks_dropped,
-                                              m.restocks_created,
-                                              m.delivered,
-                                              m.delivered_on_time,
-                                              m.delivered_late,
-                                              m.expired,
-                                              m.active_at_end,
-                                              m.deaths,
-                                              m.on_time_feasible,
-                                              m.created_by_urgency[0],
-                                              m.created_by_urgency[1],
-                                              m.created_by_urgency[2],
-                                              m.on_time_by_urgency[0],
-                                              m.on_time_by_urgency[1],
-                                              m.on_time_by_urgency[2],
-                                              m.latency_steps_sum,
-                                              m.conflicts,
-                                              m.comm_contacts,
-                                              m.success,
-                                              m.terminated,
-                                              m.truncated};
-  std::copy(values, values + kMetricsCountWidth, counts);
-  reals[0] = m.mission_time_s;
-  reals[1] = m.episode_return;
-  reals[2] = m.distance_km;
-  reals[3] = m.energy_wh;
+  for_each_metric_field(m, [&]<class T>(std::string_view, const T& field) {
+    if constexpr (std::is_floating_point_v<T>) {
+      *reals++ = field;
+    } else {
+      *counts++ = static_cast<int64_t>(field);
+    }
+  });
 }
 
-EpisodeMetrics unpack_metrics(const int64_t* c, const double* r, uint64_t seed,
+EpisodeMetrics unpack_metrics(const int64_t* counts, const double* reals, uint64_t seed,
                               const Narrow& narrow) {
   EpisodeMetrics m;
   m.seed = seed;
-  int* const ints[] = {&m.steps,
-                       &m.tasks_created,
-                       &m.tasks_dropped,
-                       &m.restocks_created,
-                       &m.delivered,
-                       &m.delivered_on_time,
-                       &m.delivered_late,
-                       &m.expired,
-                       &m.active_at_end,
-                       &m.deaths,
-                       &m.on_time_feasible,
-                       &m.created_by_urgency[0],
-                       &m.created_by_urgency[1],
-                       &m.created_by_urgency[2],
-                       &m.on_time_by_urgency[0],
-                       &m.on_time_by_urgency[1],
-                       &m.on_time_by_urgency[2]};
-  int column = 0;
-  for (int* field : ints) *field = narrow(c[column++]);
-  m.latency_steps_sum = c[column++];
-  m.conflicts = narrow(c[column++]);
-  m.comm_contacts = c[column++];
-  m.success = narrow.flag(c[column++]);
-  m.terminated = narrow.flag(c[column++]);
-  m.truncated = narrow.flag(c[column++]);
-  m.mission_time_s = r[0];
-  m.episode_return = r[1];
-  m.distance_km = r[2];
-  m.energy_wh = r[3];
+  for_each_metric_field(m, [&]<class T>(std::string_view, T& field) {
+    if constexpr (std::is_floating_point_v<T>) {
+      field = *reals++;
+    } else if constexpr (std::is_same_v<T, bool>) {
+      field = narrow.flag(*counts++);
+    } else if constexpr (std::is_same_v<T, int>) {
+      field = narrow(*counts++);
+    } else {
+      field = *counts++;
+    }
+  });
   return m;
 }
 
@@ -309,7 +291,7 @@ void check_compatible(h5::Location group, const VecEnv& envs) {
     throw UsageError(name + ": the checkpoint's depots and clinics stand in other cells than " +
                      "those of this run's scenario (" + scenario.origin() + ")");
   }
-  for (const Table& table : kTables) {
+  for (const Table& table : tables()) {
     const std::string columns = h5::read_string_attr(group, columns_attr(table.dataset));
     if (columns != table.columns) {
       throw UsageError(name + ": dataset '" + table.dataset + "' has columns '" + columns +
@@ -331,9 +313,10 @@ void save_vec_env_state(h5::Location group, const VecEnv& envs) {
 
   std::vector<uint64_t> episodes(e), rng(e * 4), metrics_seed(e);
   std::vector<int64_t> counters(e * kCounterWidth), last(e * kLastWidth),
-      metrics_counts(e * kMetricsCountWidth), uavs(e * n * kUavWidth), task_count(e),
+      metrics_counts(e * metrics_layout().count_width), uavs(e * n * kUavWidth), task_count(e),
       tasks(e * m * kTaskWidth, 0), known(e * n * n * kKnownWidth);
-  std::vector<double> metrics_reals(e * kMetricsRealWidth), battery(e * n), inventory(e * c);
+  std::vector<double> metrics_reals(e * metrics_layout().real_width), battery(e * n),
+      inventory(e * c);
   std::vector<uint8_t> restock_open(e * c);
   for (int k = 0; k < num_envs; ++k) {
     const EnvState s = envs.env(k).export_state();
@@ -344,11 +327,12 @@ void save_vec_env_state(h5::Location group, const VecEnv& envs) {
     const int64_t last_row[kLastWidth] = {s.last.terminated, s.last.truncated, s.last.success};
     std::copy(last_row, last_row + kLastWidth, last.begin() + kLastWidth * k);
     metrics_seed[k] = s.metrics.seed;
-    pack_metrics(s.metrics, &metrics_counts[kMetricsCountWidth * k],
-                 &metrics_reals[kMetricsRealWidth * k]);
+    pack_metrics(s.metrics, &metrics_counts[metrics_layout().count_width * k],
+                 &metrics_reals[metrics_layout().real_width * k]);
     for (hsize_t i = 0; i < n; ++i) {
       const Uav& u = s.uavs[i];
-      const int64_t row[kUavWidth] = {u.cell.x, u.cell.y, u.payload, u.task_id, u.grounded};
+      const int64_t row[kUavWidth] = {u.cell.x,   u.cell.y,    u.payload,  u.task_id,
+                                      u.grounded, u.delivered, u.last_move};
       std::copy(row, row + kUavWidth,
                 uavs.begin() + static_cast<ptrdiff_t>((k * n + i) * kUavWidth));
       battery[k * n + i] = s.uavs[i].battery_wh;
@@ -372,7 +356,7 @@ void save_vec_env_state(h5::Location group, const VecEnv& envs) {
   h5::write_int_attr(group, "num_envs", num_envs);
   h5::write_int_attr(group, "fleet_size", envs.fleet_size());
   h5::write_string_attr(group, "env_config", env_config_text(config));
-  for (const Table& table : kTables) {
+  for (const Table& table : tables()) {
     h5::write_string_attr(group, columns_attr(table.dataset), table.columns);
   }
   const uint64_t seed = envs.seed();
@@ -389,8 +373,8 @@ void save_vec_env_state(h5::Location group, const VecEnv& envs) {
   write("counters", counters, {e, kCounterWidth});
   write("last", last, {e, kLastWidth});
   write("metrics_seed", metrics_seed, {e});
-  write("metrics_counts", metrics_counts, {e, kMetricsCountWidth});
-  write("metrics_reals", metrics_reals, {e, kMetricsRealWidth});
+  write("metrics_counts", metrics_counts, {e, metrics_layout().count_width});
+  write("metrics_reals", metrics_reals, {e, metrics_layout().real_width});
   write("uavs", uavs, {e, n, kUavWidth});
   write("uav_battery_wh", battery, {e, n});
   write("task_count", task_count, {e});
@@ -414,8 +398,9 @@ void load_vec_env_state(h5::Location group, VecEnv& envs) {
   const auto last = read_checked<int64_t>(group, "last", {e, kLastWidth});
   const auto metrics_seed = read_checked<uint64_t>(group, "metrics_seed", {e});
   const auto metrics_counts =
-      read_checked<int64_t>(group, "metrics_counts", {e, kMetricsCountWidth});
-  const auto metrics_reals = read_checked<double>(group, "metrics_reals", {e, kMetricsRealWidth});
+      read_checked<int64_t>(group, "metrics_counts", {e, metrics_layout().count_width});
+  const auto metrics_reals =
+      read_checked<double>(group, "metrics_reals", {e, metrics_layout().real_width});
   const auto uavs = read_checked<int64_t>(group, "uavs", {e, n, kUavWidth});
   const auto battery = read_checked<double>(group, "uav_battery_wh", {e, n});
   const auto task_count = read_checked<int64_t>(group, "task_count", {e});
@@ -440,8 +425,8 @@ void load_vec_env_state(h5::Location group, VecEnv& envs) {
     s.last.terminated = last_flag.flag(last[kLastWidth * k]);
     s.last.truncated = last_flag.flag(last[kLastWidth * k + 1]);
     s.last.success = last_flag.flag(last[kLastWidth * k + 2]);
-    s.metrics = unpack_metrics(&metrics_counts[kMetricsCountWidth * k],
-                               &metrics_reals[kMetricsRealWidth * k], metrics_seed[k],
+    s.metrics = unpack_metrics(&metrics_counts[metrics_layout().count_width * k],
+                               &metrics_reals[metrics_layout().real_width * k], metrics_seed[k],
                                Narrow{group, "metrics_counts"});
     const Narrow uav_field{group, "uavs"};
     s.uavs.resize(n);
@@ -452,6 +437,8 @@ void load_vec_env_state(h5::Location group, VecEnv& envs) {
       u.payload = uav_field(row[2]);
       u.task_id = uav_field(row[3]);
       u.grounded = uav_field.flag(row[4]);
+      u.delivered = uav_field(row[5]);
+      u.last_move = uav_field(row[6]);
       u.battery_wh = battery[k * n + i];
     }
     if (task_count[k] < 0 || static_cast<hsize_t>(task_count[k]) > m) {

@@ -1,6 +1,9 @@
 #include "core/eval/episode_columns.h"
 
 #include <array>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace uavmarl {
 namespace {
@@ -10,7 +13,23 @@ constexpr int kCritical = static_cast<int>(Urgency::kCritical);
 constexpr int kUrgent = static_cast<int>(Urgency::kUrgent);
 constexpr int kStandard = static_cast<int>(Urgency::kStandard);
 
-const std::array kColumns = {
+template <int kRow>
+double reward_row(M m, int) {
+  return m.reward_by_row[kRow];
+}
+
+template <int... kRows>
+void add_reward_rows(std::vector<MetricColumn>& columns, std::integer_sequence<int, kRows...>) {
+  static const std::array<std::string, kRewardRowCount> names = [] {
+    std::array<std::string, kRewardRowCount> n;
+    for (int r = 0; r < kRewardRowCount; ++r) n[r] = "reward_" + std::string(kRewardRowNames[r]);
+    return n;
+  }();
+  (columns.push_back(MetricColumn{names[kRows].c_str(), MetricKind::kReal, &reward_row<kRows>}),
+   ...);
+}
+
+const std::array kFixedColumns = {
     MetricColumn{"success", MetricKind::kFlag, [](M m, int) { return double(m.success); }},
     MetricColumn{"terminated", MetricKind::kFlag, [](M m, int) { return double(m.terminated); }},
     MetricColumn{"truncated", MetricKind::kFlag, [](M m, int) { return double(m.truncated); }},
@@ -56,10 +75,29 @@ const std::array kColumns = {
     MetricColumn{"conflicts", MetricKind::kCount, [](M m, int) { return double(m.conflicts); }},
     MetricColumn{"comm_contacts", MetricKind::kCount,
                  [](M m, int) { return double(m.comm_contacts); }},
+    MetricColumn{"pickups", MetricKind::kCount, [](M m, int) { return double(m.pickups); }},
+    MetricColumn{"refills", MetricKind::kCount, [](M m, int) { return double(m.refills); }},
+    MetricColumn{"holding_steps", MetricKind::kCount,
+                 [](M m, int) { return double(m.holding_steps); }},
+    MetricColumn{"idle_steps", MetricKind::kCount, [](M m, int) { return double(m.idle_steps); }},
+    MetricColumn{"undo_moves", MetricKind::kCount, [](M m, int) { return double(m.undo_moves); }},
+    MetricColumn{"delivered_per_uav_min", MetricKind::kCount,
+                 [](M m, int) { return double(m.delivered_per_uav_min); }},
+    MetricColumn{"delivered_per_uav_max", MetricKind::kCount,
+                 [](M m, int) { return double(m.delivered_per_uav_max); }},
 };
+
+std::vector<MetricColumn> make_columns() {
+  std::vector<MetricColumn> columns(kFixedColumns.begin(), kFixedColumns.end());
+  add_reward_rows(columns, std::make_integer_sequence<int, kRewardRowCount>{});
+  return columns;
+}
 
 }  // namespace
 
-std::span<const MetricColumn> episode_metric_columns() { return kColumns; }
+std::span<const MetricColumn> episode_metric_columns() {
+  static const std::vector<MetricColumn> columns = make_columns();
+  return columns;
+}
 
 }  // namespace uavmarl

@@ -11,67 +11,64 @@ namespace uavmarl {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr const char* kFields[] = {"episode_return", "success", "steps", "mission_time_s"};
+
+std::vector<std::string> make_fields() {
+  std::vector<std::string> fields = {"episode_return", "success", "steps", "mission_time_s",
+                                     "delivered"};
+  for (const auto name : kRewardRowNames) fields.push_back("reward_" + std::string(name));
+  return fields;
+}
 
 }  // namespace
 
+const std::vector<std::string>& EpisodeWindow::fields() {
+  static const std::vector<std::string> names = make_fields();
+  return names;
+}
+
 void EpisodeWindow::add(const std::vector<EpisodeMetrics>& finished) {
   for (const EpisodeMetrics& m : finished) {
-    episodes_.push_back(
-        {m.episode_return, m.success ? 1.0 : 0.0, static_cast<double>(m.steps), m.mission_time_s});
+    Entry entry = {m.episode_return, m.success ? 1.0 : 0.0, static_cast<double>(m.steps),
+                   m.mission_time_s, static_cast<double>(m.delivered)};
+    entry.insert(entry.end(), m.reward_by_row.begin(), m.reward_by_row.end());
+    episodes_.push_back(std::move(entry));
     if (episodes_.size() > kCapacity) episodes_.pop_front();
   }
 }
 
-template <class Field>
-double EpisodeWindow::mean(Field field) const {
+double EpisodeWindow::mean(std::size_t field) const {
   if (episodes_.empty()) return kNaN;
   double sum = 0;
-  for (const Entry& e : episodes_) sum += field(e);
+  for (const Entry& e : episodes_) sum += e[field];
   return sum / static_cast<double>(episodes_.size());
-}
-
-double EpisodeWindow::return_mean() const {
-  return mean([](const Entry& e) { return e.episode_return; });
-}
-double EpisodeWindow::length_mean() const {
-  return mean([](const Entry& e) { return e.steps; });
-}
-double EpisodeWindow::success_rate() const {
-  return mean([](const Entry& e) { return e.success; });
-}
-double EpisodeWindow::mission_time_s_mean() const {
-  return mean([](const Entry& e) { return e.mission_time_s; });
 }
 
 double EpisodeWindow::return_min() const {
   if (episodes_.empty()) return kNaN;
-  return std::min_element(episodes_.begin(), episodes_.end(),
-                          [](auto& a, auto& b) { return a.episode_return < b.episode_return; })
-      ->episode_return;
+  double low = episodes_.front()[kReturn];
+  for (const Entry& e : episodes_) low = std::min(low, e[kReturn]);
+  return low;
 }
 
 double EpisodeWindow::return_max() const {
   if (episodes_.empty()) return kNaN;
-  return std::max_element(episodes_.begin(), episodes_.end(),
-                          [](auto& a, auto& b) { return a.episode_return < b.episode_return; })
-      ->episode_return;
+  double high = episodes_.front()[kReturn];
+  for (const Entry& e : episodes_) high = std::max(high, e[kReturn]);
+  return high;
 }
 
 void EpisodeWindow::save(h5::Location group) const {
   std::vector<double> column(episodes_.size());
-  double Entry::*members[] = {&Entry::episode_return, &Entry::success, &Entry::steps,
-                              &Entry::mission_time_s};
-  for (int f = 0; f < 4; ++f) {
+  for (std::size_t f = 0; f < fields().size(); ++f) {
     std::transform(episodes_.begin(), episodes_.end(), column.begin(),
-                   [&](const Entry& e) { return e.*members[f]; });
-    h5::write_array<double>(group, kFields[f], column.data(), {column.size()});
+                   [&](const Entry& e) { return e[f]; });
+    h5::write_array<double>(group, fields()[f], column.data(), {column.size()});
   }
 }
 
 void EpisodeWindow::load(h5::Location group) {
   std::vector<std::vector<double>> columns;
-  for (const char* field : kFields) columns.push_back(h5::read_array<double>(group, field).data);
+  for (const auto& field : fields()) columns.push_back(h5::read_array<double>(group, field).data);
   const std::size_t n = columns[0].size();
   for (const auto& c : columns) {
     if (c.size() != n || n > kCapacity) {
@@ -80,7 +77,9 @@ void EpisodeWindow::load(h5::Location group) {
   }
   episodes_.clear();
   for (std::size_t i = 0; i < n; ++i) {
-    episodes_.push_back({columns[0][i], columns[1][i], columns[2][i], columns[3][i]});
+    Entry entry(fields().size());
+    for (std::size_t f = 0; f < fields().size(); ++f) entry[f] = columns[f][i];
+    episodes_.push_back(std::move(entry));
   }
 }
 

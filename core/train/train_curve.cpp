@@ -1,5 +1,7 @@
 #include "core/train/train_curve.h"
 
+#include "core/env/reward_rows.h"
+
 #include "core/error.h"
 
 namespace uavmarl {
@@ -11,9 +13,13 @@ h5::Schema TrainCurve::schema(const std::vector<std::string>& scalars) {
                        {"agent_steps", ColumnType::kInt64},
                        {"wall_s", ColumnType::kFloat64},
                        {"episodes", ColumnType::kInt64}};
-  for (const char* name : {"episode_return_mean", "episode_return_min", "episode_return_max",
-                           "episode_len_mean", "success_rate", "mission_time_s_mean"}) {
+  for (const char* name :
+       {"episode_return_mean", "episode_return_min", "episode_return_max", "episode_len_mean",
+        "success_rate", "mission_time_s_mean", "delivered_mean"}) {
     schema.push_back({name, ColumnType::kFloat64});
+  }
+  for (const auto row : kRewardRowNames) {
+    schema.push_back({"reward_" + std::string(row) + "_mean", ColumnType::kFloat64});
   }
   for (const auto& name : scalars) schema.push_back({name, ColumnType::kFloat64});
   schema.push_back({"samples_per_s", ColumnType::kFloat64});

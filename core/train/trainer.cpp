@@ -39,7 +39,11 @@ std::vector<h5::Cell> curve_row(const TrainProgress& p, const IterationStats& st
                                p.window.return_max(),
                                p.window.length_mean(),
                                p.window.success_rate(),
-                               p.window.mission_time_s_mean()};
+                               p.window.mission_time_s_mean(),
+                               p.window.delivered_mean()};
+  for (int r = 0; r < kRewardRowCount; ++r) {
+    row.emplace_back(std::in_place_type<double>, p.window.reward_row_mean(r));
+  }
   for (double v : stats.scalars) row.emplace_back(std::in_place_type<double>, v);
   row.emplace_back(std::in_place_type<double>,
                    static_cast<double>(stats.agent_steps) / std::max(iteration_s, 1e-9));

@@ -32,9 +32,9 @@ std::string error_of(const std::function<void()>& action) {
 }
 
 TEST(EnvKeys, DeclaresOneKeyPerFieldOfEnvConfig) {
-  // 27 scalar fields, 3 urgency probabilities, 3 deadlines and 16 rewards in env_config.h,
-  // counted by hand: a field added to EnvConfig must be declared too.
-  EXPECT_EQ(env_schema().size(), 49u);
+  // 29 scalar fields, 3 urgency probabilities, 3 deadlines and 18 reward fields in
+  // env_config.h, counted by hand: a field added to EnvConfig must be declared too.
+  EXPECT_EQ(env_schema().size(), 53u);
   const Schema schema = env_schema();
   for (const char* key : {"grid.width",
                           "grid.height",
@@ -82,9 +82,13 @@ TEST(EnvKeys, DeclaresOneKeyPerFieldOfEnvConfig) {
                           "reward.depot_visit",
                           "reward.move_cost",
                           "reward.idle",
+                          "reward.shaping",
+                          "reward.shaping_gamma",
                           "mission.tasks_to_complete",
                           "mission.max_steps",
-                          "obs.pending_tasks"}) {
+                          "mission.wind_down",
+                          "obs.pending_tasks",
+                          "obs.mission_progress"}) {
     EXPECT_TRUE(schema.contains(key)) << key;
   }
   EXPECT_EQ(schema.find_alias("fleet")->name, "fleet.size");
@@ -128,6 +132,9 @@ TEST(EnvKeys, DefaultsAreEnvConfigDefaults) {
   EXPECT_EQ(env.tasks_to_complete, expected.tasks_to_complete);
   EXPECT_EQ(env.max_steps, expected.max_steps);
   EXPECT_EQ(env.obs_pending_tasks, expected.obs_pending_tasks);
+  EXPECT_EQ(env.reward.shaping, Shaping::kTable);
+  EXPECT_TRUE(env.wind_down);
+  EXPECT_FALSE(env.obs_mission_progress);
   // And all of them at once: the struct written back is the default Config.
   Config written(env_schema());
   set_env_keys(written, expected);
@@ -147,6 +154,11 @@ std::string other_value(const config::KeySpec& spec, int salt) {
     }
     case KeyType::kBool:
       return std::get<bool>(spec.default_value) ? "false" : "true";
+    case KeyType::kChoice:
+      for (const auto& choice : spec.choices) {
+        if (choice != std::get<std::string>(spec.default_value)) return choice;
+      }
+      return spec.choices.front();
     default:
       return "custom_" + std::to_string(salt) + ".csv";
   }
@@ -166,6 +178,7 @@ TEST(EnvKeys, EveryKeyReachesItsOwnField) {
   EXPECT_EQ(env.fleet_size, config.get_int("fleet.size"));
   EXPECT_EQ(env.deadline(Urgency::kStandard), config.get_int("tasks.deadline_standard"));
   EXPECT_EQ(env.reward.idle, config.get_real("reward.idle"));
+  EXPECT_EQ(env.reward.shaping, Shaping::kPotential);
   // If two keys shared a field, one of them would not survive the round trip.
   Config written(schema);
   set_env_keys(written, env);

@@ -117,19 +117,39 @@ TEST(Deadlines, HeldUrgentTaskGoingLateCostsTheViolationOnly) {
   EXPECT_TRUE(w.task(0)->late);
 }
 
-TEST(Deadlines, CriticalDeliveredOneStepLateIsLateButNeverWentLate) {
+TEST(Deadlines, CriticalDeliveredOneStepLateGoesLateFirst) {
   // Clinic 0 is 5 cells from depot 0 and a critical deadline is 5 steps: picked up at
-  // t = 1, it lands at t = 6 = deadline + 1. Service (phase 3) precedes the deadline check
-  // (phase 4), so the task is delivered late before it could "go late": no violation and,
-  // by the same order, no death (a literal reading of section 4).
+  // t = 1, it lands at t = 6 = deadline + 1. Deadlines are checked before service (the
+  // 2026-12-16 correction of section 4), so the task goes late first: violation and
+  // mortality charged to the holder, the patient dies, then the late delivery.
   World w(quiet_config(1));
   w.env.inject_task(0, Urgency::kCritical);
   w.step({kStay});
   for (int k = 0; k < 5; ++k) w.step({kNorth});
   EXPECT_EQ(w.env.step_count(), 6);
   EXPECT_EQ(w.env.metrics().delivered_late, 1);
-  EXPECT_EQ(w.env.metrics().deaths, 0);
-  EXPECT_FLOAT_EQ(w.rewards[0], static_cast<float>(-0.001 + 0.3 + 0.5 + 50.0));
+  EXPECT_EQ(w.env.metrics().deaths, 1);
+  EXPECT_FLOAT_EQ(w.rewards[0], static_cast<float>(-0.001 + 0.3 + 0.5 - 15.0 - 20.0 + 50.0));
+}
+
+TEST(Deadlines, OneStepLateIsPenalisedLikeTwoStepsLate) {
+  // Every late task is penalised exactly once, whatever step it lands at.
+  for (const int extra_steps : {0, 1}) {
+    World w(quiet_config(1));
+    w.env.inject_task(0, Urgency::kCritical);
+    w.step({kStay});
+    for (int k = 0; k < extra_steps; ++k) w.step({kStay});
+    double total = 0;
+    for (int k = 0; k < 5; ++k) {
+      w.step({kNorth});
+      total += w.rewards[0];
+    }
+    EXPECT_EQ(w.env.metrics().delivered_late, 1) << extra_steps;
+    EXPECT_EQ(w.env.metrics().deaths, 1) << extra_steps;
+    EXPECT_NEAR(w.env.metrics().reward_by_row[row_index(RewardRow::kViolation)], -15.0, 1e-12);
+    EXPECT_NEAR(w.env.metrics().reward_by_row[row_index(RewardRow::kMortality)], -20.0, 1e-12);
+    EXPECT_NEAR(total, 5 * (-0.001 + 0.3 + 0.5) - 35.0 + 50.0, 1e-4) << extra_steps;
+  }
 }
 
 TEST(Deadlines, RestockExpiryPenalisesButKillsNobody) {

@@ -185,9 +185,9 @@ TEST(Delivery, OneStepAfterTheDeadlineIsLate) {
   EXPECT_EQ(w.env.metrics().delivered, 1);
   EXPECT_EQ(w.env.metrics().delivered_on_time, 0);
   EXPECT_EQ(w.env.metrics().delivered_late, 1);
-  // Delivered in phase 3, before the deadline check of phase 4: it never "goes late", so
-  // the step pays the delivery alone (no bonus, no early term, no violation).
-  EXPECT_FLOAT_EQ(w.rewards[0], static_cast<float>(-0.001 + 0.3 + 0.5 + 50.0));
+  // The deadline check runs before service: the task goes late (violation, to the
+  // holder) and is then delivered late (no bonus, no early term).
+  EXPECT_FLOAT_EQ(w.rewards[0], static_cast<float>(-0.001 + 0.3 + 0.5 - 15.0 + 50.0));
   EXPECT_EQ(w.env.metrics().latency_steps_sum, 11);
 }
 

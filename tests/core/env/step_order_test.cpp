@@ -65,9 +65,9 @@ TEST(StepOrder, RefillComesBeforePickupForAStayingUav) {
   EXPECT_FLOAT_EQ(w.rewards[0], 1.0f + 5.0f);
 }
 
-TEST(StepOrder, PendingTaskPickedUpAfterItsDeadlineGoesLateAtOnce) {
-  // Service (3) precedes the deadline check (4): at t = deadline + 1 a pending task can
-  // still be picked up, and then goes late in the same step, charged to the picker.
+TEST(StepOrder, PendingTaskExpiresBeforeItCanBePickedUpLate) {
+  // Deadlines (4) are checked before service (3): at t = deadline + 1 a pending task has
+  // expired before the UAV that reaches its depot could take it.
   World w(quiet_config(2));
   w.place(0, kOpen);  // 14 cells from depot 0: no proximity
   w.place(1, kDepot1);
@@ -76,14 +76,27 @@ TEST(StepOrder, PendingTaskPickedUpAfterItsDeadlineGoesLateAtOnce) {
   ASSERT_NE(w.task(id), nullptr);
   w.place(0, {5, 4});
   w.step({kNorth, kStay});  // t = 6
+  EXPECT_EQ(w.task(id), nullptr);
+  EXPECT_EQ(w.env.uavs()[0].task_id, -1);
+  EXPECT_EQ(w.env.metrics().expired, 1);
+  EXPECT_EQ(w.env.metrics().pickups, 0);
+  EXPECT_EQ(w.env.metrics().deaths, 1);
+  // move, distance reduction (1 -> 0), and half of the violation and mortality each.
+  EXPECT_FLOAT_EQ(w.rewards[0], static_cast<float>(-0.001 + 0.3 + (-15 - 20) / 2.0));
+  EXPECT_FLOAT_EQ(w.rewards[1], static_cast<float>((-15 - 20) / 2.0));
+}
+
+TEST(StepOrder, PendingTaskCanBePickedUpAtItsDeadline) {
+  World w(quiet_config(2));
+  w.place(0, kOpen);
+  w.place(1, kDepot1);
+  const int id = w.env.inject_task(0, Urgency::kCritical);  // deadline 5
+  for (int t = 1; t <= 4; ++t) w.step({kStay, kStay});
+  w.place(0, {5, 4});
+  w.step({kNorth, kStay});  // t = 5 = deadline
   ASSERT_NE(w.task(id), nullptr);
   EXPECT_EQ(w.task(id)->holder, 0);
-  EXPECT_TRUE(w.task(id)->late);
-  EXPECT_EQ(w.env.metrics().expired, 0);
-  EXPECT_EQ(w.env.metrics().deaths, 1);
-  // move, distance reduction (1 -> 0), pickup, claim, violation, mortality
-  EXPECT_FLOAT_EQ(w.rewards[0], static_cast<float>(-0.001 + 0.3 + 5 + 3 - 15 - 20));
-  EXPECT_FLOAT_EQ(w.rewards[1], 0.0f);
+  EXPECT_FALSE(w.task(id)->late);
 }
 
 TEST(StepOrder, DeadlinesComeBeforeInventories) {

@@ -334,8 +334,9 @@ TEST(VecEnvState, DamagedGroupIsARunErrorAndLeavesTheVecEnvAlone) {
   {  // a UAV of the last environment off the grid: nothing is restored, not even env 0
     std::vector<int64_t> uavs =
         h5::read_array<int64_t>(h5::File::open_read_only(dir / "c.h5"), "sampler/envs/uavs").data;
-    uavs[(kEnvs - 1) * kFleet * 5] = 1000;  // x of UAV 0 of environment 2
-    replace_dataset<int64_t>(dir / "c.h5", "uavs", uavs, {kEnvs, kFleet, 5});
+    const size_t width = uavs.size() / (kEnvs * kFleet);
+    uavs[(kEnvs - 1) * kFleet * width] = 1000;  // x of UAV 0 of environment 2
+    replace_dataset<int64_t>(dir / "c.h5", "uavs", uavs, {kEnvs, kFleet, width});
     const std::string message = error_of<RunError>([&] { load(dir / "c.h5", target); });
     EXPECT_NE(message.find("environment 2"), std::string::npos) << message;
     EXPECT_NE(message.find("uav 0 cell.x = 1000"), std::string::npos) << message;
