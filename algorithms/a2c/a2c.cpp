@@ -10,6 +10,7 @@
 #include "core/nn/grad_clip.h"
 #include "core/nn/parameter_io.h"
 #include "core/registry.h"
+#include "core/train/shaping_gamma.h"
 #include "core/train/rng_io.h"
 
 namespace uavmarl {
@@ -29,6 +30,7 @@ A2c::A2c(const TrainContext& context)
       adam_(net_->params()),
       envs_(context.env, context.scenario, train_.envs(), derive_seed(context.seed, kEnvStream)),
       rollout_(envs_.agents(), config_.rollout_fragment_length, envs_.observation_size()) {
+  check_shaping_gamma(context.env, config_.gamma, "a2c.gamma");
   const auto n = static_cast<nn::Index>(rollout_.samples());
   for (auto* v : {&logp_, &entropy_, &kl_, &dlogp_, &dvalue_, &dentropy_}) v->resize(n);
   logits_grad_.resize(kActionCount, n);

@@ -12,6 +12,7 @@
 #include "core/nn/grad_clip.h"
 #include "core/nn/parameter_io.h"
 #include "core/registry.h"
+#include "core/train/shaping_gamma.h"
 
 namespace uavmarl {
 namespace {
@@ -41,6 +42,7 @@ Impala::Impala(const TrainContext& context, const std::string& prefix)
       obs_size_(Env::observation_size(context.env)),
       batch_fragments_(batch_fragments_for(config_, train_, context.env.fleet_size)),
       bootstrap_net_(net_.share_parameters()) {
+  check_shaping_gamma(context.env, config_.gamma, prefix + ".gamma");
   weights_ = std::make_unique<WeightBroadcast>(net_.params(), "actor/");
   ActorPoolSettings pool;
   pool.actors = train_.workers;

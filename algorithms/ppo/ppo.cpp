@@ -18,6 +18,7 @@
 #include "core/nn/parameter_io.h"
 #include "core/registry.h"
 #include "core/train/rng_io.h"
+#include "core/train/shaping_gamma.h"
 
 namespace uavmarl {
 namespace {
@@ -48,6 +49,7 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
                envs_.observation_size()),
       kl_coeff_(config_.kl_coeff),
       obs_size_(envs_.observation_size()) {
+  check_shaping_gamma(context.env, config_.gamma, variant.section + ".gamma");
   const int64_t samples = rollout_.samples();
   if (samples < config_.minibatch_size) {
     throw UsageError(variant.section + ".minibatch_size = " +
@@ -79,44 +81,56 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
 }
 
 std::vector<std::string> Ppo::scalar_names() const {
-  return {"policy_loss", "value_loss", "entropy", "kl", "learning_rate", "kl_coeff"};
+  return {"policy_loss",   "value_loss",         "entropy",           "kl",
+          "learning_rate", "kl_coeff",           "approx_kl",         "clip_fraction",
+          "grad_norm",     "explained_variance", "value_target_mean", "value_target_std",
+          "advantage_std"};
 }
 
 IterationStats Ppo::train_iteration() {
   IterationStats stats;
   rollout_.collect(envs_, *net_, rng_, stats);
   rollout_.compute_gae(config_.gamma, config_.lambda);
+  const BatchStats batch =
+      batch_stats(rollout_.values(), rollout_.value_targets(), rollout_.advantages());
   rollout_.standardize_advantages();
-  learn(stats);
+  learn(stats, batch);
   return stats;
 }
 
-void Ppo::learn(IterationStats& stats) {
+void Ppo::learn(IterationStats& stats, const BatchStats& batch) {
   const int m = config_.minibatch_size;
   const int64_t minibatches = rollout_.samples() / m;
-  double policy_loss = 0, value_loss = 0, entropy = 0, kl = 0;
+  LearnTotals totals;
   for (size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<int>(k);
   for (int epoch = 0; epoch < config_.num_epochs; ++epoch) {
     for (size_t k = order_.size() - 1; k > 0; --k) {  // reshuffle each epoch
       std::swap(order_[k], order_[rng_.below(static_cast<uint32_t>(k + 1))]);
     }
     for (int64_t b = 0; b < minibatches; ++b) {
-      learn_minibatch(std::span(order_).subspan(b * m, m), policy_loss, value_loss, entropy, kl);
+      learn_minibatch(std::span(order_).subspan(b * m, m), totals);
     }
   }
   const double updates = std::max<int64_t>(1, minibatches * config_.num_epochs);
-  const double mean_kl = kl / updates;
-  stats.scalars = {policy_loss / updates,
-                   value_loss / updates,
-                   entropy / updates,
+  const PpoMinibatchPart::Sums& sums = totals.sums;
+  const double mean_kl = sums.kl / updates;
+  stats.scalars = {sums.policy_loss / updates,
+                   sums.value_loss / updates,
+                   sums.entropy / updates,
                    mean_kl,
                    config_.lr,
-                   kl_coeff_};
+                   kl_coeff_,
+                   sums.approx_kl / updates,
+                   sums.clipped / updates,
+                   totals.grad_norm / updates,
+                   batch.explained_variance,
+                   batch.value_target_mean,
+                   batch.value_target_std,
+                   batch.advantage_std};
   kl_coeff_ = adapt_kl_coeff(kl_coeff_, mean_kl, config_.kl_target);  // RLlib's, on the mean KL
 }
 
-void Ppo::learn_minibatch(std::span<const int> indices, double& policy_loss, double& value_loss,
-                          double& entropy, double& kl) {
+void Ppo::learn_minibatch(std::span<const int> indices, LearnTotals& totals) {
   const double inv_m = 1.0 / static_cast<double>(indices.size());
   const size_t parts = parts_.size();
   for (PpoMinibatchPart& part : parts_) part.net().params().zero_grad();
@@ -132,14 +146,19 @@ void Ppo::learn_minibatch(std::span<const int> indices, double& policy_loss, dou
     const nn::ParameterSet<float>& replica = parts_[p].net().params();
     for (size_t i = 0; i < params.size(); ++i) params[i].grad += replica[i].grad;
   }
-  if (config_.grad_clip > 0) nn::clip_by_global_norm(params, static_cast<float>(config_.grad_clip));
+  totals.grad_norm += config_.grad_clip > 0
+                          ? nn::clip_by_global_norm(params, static_cast<float>(config_.grad_clip))
+                          : nn::global_grad_norm(params);
   adam_.step(config_.lr);
   for (size_t p = 1; p < parts; ++p) parts_[p].net().params().copy_values_from(params);
-  for (const PpoMinibatchPart::Sums& sums : part_sums_) {
-    policy_loss += sums.policy_loss;
-    value_loss += sums.value_loss;
-    entropy += sums.entropy;
-    kl += sums.kl;
+  PpoMinibatchPart::Sums& sums = totals.sums;
+  for (const PpoMinibatchPart::Sums& part : part_sums_) {
+    sums.policy_loss += part.policy_loss;
+    sums.value_loss += part.value_loss;
+    sums.entropy += part.entropy;
+    sums.kl += part.kl;
+    sums.clipped += part.clipped;
+    sums.approx_kl += part.approx_kl;
   }
 }
 

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/common/batch_stats.h"
 #include "algorithms/common/policy_value_net.h"
 #include "algorithms/common/rollout.h"
 #include "algorithms/ppo/ppo_config.h"
@@ -51,9 +52,12 @@ class Ppo final : public Algorithm {
   int64_t samples_per_iteration() const { return rollout_.samples(); }
 
  private:
-  void learn(IterationStats& stats);
-  void learn_minibatch(std::span<const int> indices, double& policy_loss, double& value_loss,
-                       double& entropy, double& kl);
+  struct LearnTotals {
+    PpoMinibatchPart::Sums sums;  // over every minibatch of every epoch
+    double grad_norm = 0;         // global norm before clipping, summed over minibatches
+  };
+  void learn(IterationStats& stats, const BatchStats& batch);
+  void learn_minibatch(std::span<const int> indices, LearnTotals& totals);
 
   PpoConfig config_;
   TrainSettings train_;

@@ -1,5 +1,6 @@
 #include "algorithms/ppo/ppo_minibatch.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "algorithms/ppo/ppo_loss.h"
@@ -56,6 +57,10 @@ PpoMinibatchPart::Sums PpoMinibatchPart::accumulate_gradient(const Rollout& roll
     const SurrogateTerm term =
         ppo_surrogate(rollout.advantages()[k], logp(j), rollout.log_probs()[k], config.clip_param);
     sums.policy_loss += term.loss * inv_minibatch;
+    const double log_ratio = logp(j) - rollout.log_probs()[k];
+    const double ratio = std::exp(log_ratio);
+    sums.clipped += std::abs(ratio - 1.0) > config.clip_param ? inv_minibatch : 0.0;
+    sums.approx_kl += ((ratio - 1.0) - log_ratio) * inv_minibatch;
     coeff(j) = static_cast<float>(term.dloss_dlogp * inv_minibatch);
   }
   logits_grad.setZero();

@@ -25,6 +25,8 @@ class PpoMinibatchPart {
 
   struct Sums {
     double policy_loss = 0, value_loss = 0, entropy = 0, kl = 0;  // each weighted 1 / m
+    double clipped = 0;    // samples whose ratio left [1 - clip, 1 + clip], weighted 1 / m
+    double approx_kl = 0;  // (r - 1) - log r, weighted 1 / m (Schulman's k3 estimator)
   };
 
   // Adds dL/dparameters over INDICES (samples of ROLLOUT) into net()'s gradients, which

@@ -9,6 +9,7 @@
 #include "algorithms/ppo_lstm/lstm_policy.h"
 #include "core/env/vec_env_state.h"
 #include "core/error.h"
+#include "core/train/shaping_gamma.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
@@ -56,6 +57,7 @@ PpoLstm::PpoLstm(const TrainContext& context)
       kl_coeff_(config_.ppo.kl_coeff),
       chunker_(0, 0, 1) {
   const PpoConfig& ppo = config_.ppo;
+  check_shaping_gamma(context.env, ppo.gamma, "ppo.gamma");
   fragment_ = ppo_fragment_length(ppo, train_, context.env.fleet_size);
   agents_ = envs_.agents();
   obs_size_ = envs_.observation_size();
