@@ -52,6 +52,8 @@ embed_text_file(${CMAKE_SOURCE_DIR}/experiments/scenarios/brussels_facilities.cs
                 kBrusselsFacilitiesCsv embedded_brussels.cpp)
 embed_text_file(${CMAKE_SOURCE_DIR}/experiments/presets/paper-table.ini
                 kPaperTablePresetIni embedded_paper_table.cpp)
+embed_text_file(${CMAKE_SOURCE_DIR}/experiments/presets/rllib-defaults.ini
+                kRllibDefaultsPresetIni embedded_rllib_defaults.cpp)
 
 execute_process(COMMAND git rev-parse --short=12 HEAD
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -69,6 +71,7 @@ add_library(uavmarl_core SHARED
   ${UAVMARL_CORE_SOURCES}
   ${UAVMARL_GENERATED_DIR}/embedded_brussels.cpp
   ${UAVMARL_GENERATED_DIR}/embedded_paper_table.cpp
+  ${UAVMARL_GENERATED_DIR}/embedded_rllib_defaults.cpp
   ${UAVMARL_GENERATED_DIR}/version.cpp)
 target_include_directories(uavmarl_core PUBLIC ${CMAKE_SOURCE_DIR})
 # HDF5 is public: core/io headers expose hid_t.

@@ -26,4 +26,10 @@ std::vector<int> parse_hidden_sizes(const std::string& text, const std::string& 
   return sizes;
 }
 
+std::string format_hidden_sizes(const std::vector<int>& sizes) {
+  std::string text;
+  for (const int size : sizes) text += (text.empty() ? "" : ",") + std::to_string(size);
+  return text;
+}
+
 }  // namespace uavmarl

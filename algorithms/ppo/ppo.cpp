@@ -199,10 +199,11 @@ void register_ppo(Registry& registry) {
   registry.add_algorithm({"ppo-large",
                           "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
                           [](config::Schema& schema) {
-                            declare_ppo_keys(
-                                schema, "ppo_large", "512,512,256",
-                                "Hidden layer sizes of the trunk shared by actor and critic, "
-                                "comma-separated");
+                            PpoConfig defaults = rllib_ppo_defaults();
+                            defaults.hidden = {512, 512, 256};
+                            declare_ppo_keys(schema, "ppo_large", defaults,
+                                             "Hidden layer sizes of the trunk shared by actor "
+                                             "and critic, comma-separated");
                           },
                           [](const TrainContext& c) {
                             return std::make_unique<Ppo>(c, PpoVariant{"ppo_large", true});

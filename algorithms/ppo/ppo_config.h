@@ -1,5 +1,7 @@
-// PPO's keys (algorithms.md, "PPO"): RLlib's PPOConfig defaults; experiments/paper/ holds
-// the paper's overrides (lr 3e-4, hidden 512-256-128).
+// PPO's keys (algorithms/README.md, "PPO"): RLlib's PPOConfig defaults but for six
+// settings found by the ablation in the README (lr, lambda, batch, minibatch, epochs, value
+// clamp, entropy); the preset rllib-defaults restores RLlib's values; experiments/paper/
+// holds the paper's overrides (hidden 512-256-128).
 //
 // Each PPO variant has its keys under its own section: `ppo.*` for `ppo`, `ppo_large.*`
 // for `ppo-large`, the same keys with the same defaults but for the hidden sizes (512,
@@ -18,18 +20,21 @@
 
 namespace uavmarl {
 
+// Defaults: RLlib's PPOConfig but for the settings that make PPO complete missions here
+// (README, "Why PPO stalled"); `--preset rllib-defaults` restores RLlib's values, shown
+// after each departure.
 struct PpoConfig {
-  double lr = 5e-5;
+  double lr = 3e-4;  // RLlib 5e-5; the paper's value
   double gamma = 0.99;
-  double lambda = 1.0;
-  int64_t train_batch_size = 4000;  // steps, counted as train.count_steps_by
-  int minibatch_size = 128;         // samples
-  int minibatch_shards = 2;         // parts computed in parallel (ppo_minibatch.h)
-  int num_epochs = 30;
+  double lambda = 0.95;              // RLlib 1.0
+  int64_t train_batch_size = 16000;  // steps, counted as train.count_steps_by; RLlib 4000
+  int minibatch_size = 512;          // samples; RLlib 128
+  int minibatch_shards = 2;          // parts computed in parallel (ppo_minibatch.h)
+  int num_epochs = 5;                // RLlib 30
   double clip_param = 0.3;
-  double vf_clip_param = 10.0;
+  double vf_clip_param = 0.0;  // 0: no clamp; RLlib 10
   double vf_loss_coeff = 1.0;
-  double entropy_coeff = 0.0;
+  double entropy_coeff = 0.01;  // RLlib 0
   double kl_coeff = 0.2;
   double kl_target = 0.01;
   double grad_clip = 0.0;                // 0: none
@@ -37,10 +42,15 @@ struct PpoConfig {
   std::vector<int> hidden = {256, 256};  // tanh hidden layers of actor and critic
 };
 
-// The keys of the variant whose section is SECTION ("ppo", "ppo_large"); HIDDEN_DEFAULT
-// and HIDDEN_HELP describe its network.
-void declare_ppo_keys(config::Schema& schema, const std::string& section,
-                      const std::string& hidden_default, const std::string& hidden_help);
+// RLlib's PPOConfig values: ppo-large's defaults (on a shared trunk the unclamped value
+// loss of PpoConfig{} swamps the policy: ppo-large no longer learned the tiny world), and
+// what the preset rllib-defaults sets.
+PpoConfig rllib_ppo_defaults();
+
+// The keys of the variant whose section is SECTION ("ppo", "ppo_large"), with DEFAULTS;
+// HIDDEN_HELP describes its network.
+void declare_ppo_keys(config::Schema& schema, const std::string& section, const PpoConfig& defaults,
+                      const std::string& hidden_help);
 // Steps per environment per iteration: ppo.rollout_fragment_length, or RLlib's "auto",
 // train_batch_size / environments (counted as train.count_steps_by), at least 1.
 int ppo_fragment_length(const PpoConfig& config, const TrainSettings& train, int fleet_size);

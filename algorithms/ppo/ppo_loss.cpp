@@ -17,6 +17,7 @@ SurrogateTerm ppo_surrogate(double advantage, double logp, double logp_old, doub
 ValueTerm ppo_value_error(double value, double target, double vf_clip) {
   const double error = value - target;
   const double squared = error * error;
+  if (vf_clip <= 0) return {squared, 2.0 * error};  // 0: no clamp
   return {std::min(squared, vf_clip), squared < vf_clip ? 2.0 * error : 0.0};
 }
 

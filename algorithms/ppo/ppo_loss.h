@@ -1,7 +1,7 @@
 // PPO's per-sample loss terms (algorithms.md, "PPO"), apart from the networks so they can
 // be checked against values worked out by hand:
 //   surrogate:  -min(A r, A clip(r, 1 - eps, 1 + eps)),  r = exp(logp - logp_old)
-//   value:      vf_coeff * clamp((V - V_target)^2, 0, vf_clip)
+//   value:      vf_coeff * clamp((V - V_target)^2, 0, vf_clip)   (vf_clip = 0: no clamp)
 // and the KL coefficient's adaptation after an iteration.
 #pragma once
 
@@ -17,6 +17,7 @@ struct ValueTerm {
   double loss;          // clamp((V - target)^2, 0, vf_clip), before vf_coeff
   double dloss_dvalue;  // 2 (V - target) inside the clamp, 0 where it is active
 };
+// VF_CLIP <= 0 means no clamp.
 ValueTerm ppo_value_error(double value, double target, double vf_clip);
 
 // KL > 2 target: coeff x 1.5; KL < target / 2: coeff x 0.5; else unchanged.

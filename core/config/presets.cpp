@@ -13,6 +13,9 @@ const std::vector<Preset>& known_presets() {
   static const std::vector<Preset> presets = {
       {"paper-table", "the paper's parameter table: 4 clinics, deadlines 10/20/50 steps",
        embedded::kPaperTablePresetIni},
+      {"rllib-defaults",
+       "RLlib's literal PPO defaults and the paper's reward table as written (table shaping)",
+       embedded::kRllibDefaultsPresetIni},
   };
   return presets;
 }

@@ -5,6 +5,8 @@
 #include "algorithms/a2c/a2c_config.h"
 #include "algorithms/ppo/ppo_config.h"
 #include "algorithms/register_builtin.h"
+#include "core/config/presets.h"
+#include "core/env/env_keys.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
@@ -14,6 +16,7 @@ config::Config builtin_defaults() {
   Registry registry;
   register_builtin_algorithms(registry);
   config::Schema schema;
+  declare_env_keys(schema);
   for (const AlgorithmEntry* entry : registry.algorithms()) entry->declare_keys(schema);
   return config::Config(schema);
 }
@@ -28,7 +31,7 @@ TEST(BuiltinAlgorithms, AreRegisteredAndListed) {
     EXPECT_NE(list.output.find(line), std::string::npos) << line << "\n" << list.output;
 }
 
-TEST(BuiltinAlgorithms, PpoLargeHasPposDefaultsButItsOwnTrunk) {
+TEST(BuiltinAlgorithms, PpoLargeKeepsRllibsDefaultsWithItsOwnTrunk) {
   const config::Config config = builtin_defaults();
   const PpoConfig ppo = ppo_config_from(config, "ppo");
   const PpoConfig large = ppo_config_from(config, "ppo_large");
@@ -43,6 +46,33 @@ TEST(BuiltinAlgorithms, PpoLargeHasPposDefaultsButItsOwnTrunk) {
   EXPECT_EQ(large.vf_loss_coeff, 1.0);
   EXPECT_EQ(large.kl_coeff, 0.2);
   EXPECT_EQ(large.lambda, 1.0);
+  EXPECT_EQ(large.entropy_coeff, 0.0);
+}
+
+TEST(BuiltinAlgorithms, PpoDepartsFromRllibWhereTheAblationSaid) {
+  const PpoConfig ppo = ppo_config_from(builtin_defaults(), "ppo");
+  EXPECT_EQ(ppo.lr, 3e-4);
+  EXPECT_EQ(ppo.lambda, 0.95);
+  EXPECT_EQ(ppo.train_batch_size, 16000);
+  EXPECT_EQ(ppo.minibatch_size, 512);
+  EXPECT_EQ(ppo.num_epochs, 5);
+  EXPECT_EQ(ppo.vf_clip_param, 0.0);
+  EXPECT_EQ(ppo.entropy_coeff, 0.01);
+  EXPECT_EQ(ppo.clip_param, 0.3);
+  EXPECT_EQ(ppo.kl_coeff, 0.2);
+  // The preset restores RLlib's values.
+  config::Config preset = builtin_defaults();
+  config::apply_preset(preset, "rllib-defaults");
+  const PpoConfig literal = ppo_config_from(preset, "ppo");
+  const PpoConfig rllib = rllib_ppo_defaults();
+  EXPECT_EQ(literal.lr, rllib.lr);
+  EXPECT_EQ(literal.lambda, rllib.lambda);
+  EXPECT_EQ(literal.train_batch_size, rllib.train_batch_size);
+  EXPECT_EQ(literal.minibatch_size, rllib.minibatch_size);
+  EXPECT_EQ(literal.num_epochs, rllib.num_epochs);
+  EXPECT_EQ(literal.vf_clip_param, rllib.vf_clip_param);
+  EXPECT_EQ(literal.entropy_coeff, rllib.entropy_coeff);
+  EXPECT_EQ(preset.get_string("reward.shaping"), "table");
 }
 
 TEST(BuiltinAlgorithms, A2cDefaultsAreRllibs) {

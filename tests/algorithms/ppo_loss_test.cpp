@@ -42,6 +42,12 @@ TEST(PpoValueError, ClampedAtVfClipWithNoGradientBeyond) {
   EXPECT_DOUBLE_EQ(beyond.dloss_dvalue, 0.0);
 }
 
+TEST(PpoValueError, ZeroVfClipMeansNoClamp) {
+  const ValueTerm far = ppo_value_error(0.0, 500.0, 0.0);
+  EXPECT_DOUBLE_EQ(far.loss, 250000.0);
+  EXPECT_DOUBLE_EQ(far.dloss_dvalue, -1000.0);
+}
+
 TEST(PpoKlAdaptation, RaisesLowersOrKeepsTheCoefficient) {
   EXPECT_DOUBLE_EQ(adapt_kl_coeff(0.2, 0.03, 0.01), 0.3);   // > 2 target: x 1.5
   EXPECT_DOUBLE_EQ(adapt_kl_coeff(0.2, 0.004, 0.01), 0.1);  // < target / 2: x 0.5

@@ -37,7 +37,7 @@ TEST(Presets, UnknownPresetListsTheKnownOnes) {
   } catch (const UsageError& error) {
     EXPECT_STREQ(error.what(),
                  "unknown preset 'paper-tabel'; did you mean paper-table?; known presets: "
-                 "paper-table");
+                 "paper-table, rllib-defaults");
   }
 }
 
