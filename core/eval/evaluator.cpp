@@ -30,14 +30,16 @@ void play_episode(Worker& w, uint64_t seed, Trajectory* trajectory) {
   w.env.reset(seed);
   w.env.set_record_tasks(trajectory != nullptr);
   w.policy->begin_episode(w.env, seed);
+  if (trajectory) trajectory->begin(w.env);
+  StepResult end;
   while (!w.env.done()) {
     w.env.write_observations(w.observations);
     w.policy->act(w.env, w.observations, w.actions);
-    if (trajectory) trajectory->record_decision(w.env, w.actions);
-    w.env.step(w.actions, w.rewards);
-    if (trajectory) trajectory->record_outcome(w.rewards);
+    if (trajectory) trajectory->record_decision(w.env, w.observations, w.actions);
+    end = w.env.step(w.actions, w.rewards);
+    if (trajectory) trajectory->record_outcome(w.env, w.rewards);
   }
-  if (trajectory) trajectory->tasks = w.env.task_log();
+  if (trajectory) trajectory->record_end(w.env, end);
 }
 
 }  // namespace
@@ -64,10 +66,7 @@ EvaluationResult evaluate(const EnvConfig& config, std::shared_ptr<const Scenari
     if (!worker)
       worker = std::make_unique<Worker>(config, scenario, make_policy, options.stochastic);
     Trajectory* trajectory = e < recorded ? &result.trajectories[e] : nullptr;
-    if (trajectory) {
-      trajectory->episode = e;
-      trajectory->fleet_size = config.fleet_size;
-    }
+    if (trajectory) trajectory->episode = e;
     play_episode(*worker, evaluation_episode_seed(options.seed, e), trajectory);
     result.episodes[e] = worker->env.metrics();
     finished[e] = 1;

@@ -4,6 +4,7 @@
 #include "core/eval/summary.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
+#include "core/io/dataset.h"
 #include "core/io/group.h"
 #include "core/io/table_io.h"
 
@@ -84,14 +85,70 @@ h5::Table task_table(const std::vector<TaskRecord>& tasks) {
   return table;
 }
 
+h5::Table active_task_table(const std::vector<Task>& tasks) {
+  h5::Table table;
+  auto& id = table.add_column<int32_t>("id");
+  auto& source = table.add_column<int32_t>("source");
+  auto& target = table.add_column<int32_t>("target");
+  auto& urgency = table.add_column<int8_t>("urgency");
+  auto& restock = table.add_column<bool>("restock");
+  auto& created = table.add_column<int32_t>("created");
+  auto& deadline = table.add_column<int32_t>("deadline");
+  auto& holder = table.add_column<int32_t>("holder");
+  auto& late = table.add_column<bool>("late");
+  for (const Task& t : tasks) {
+    id.push_back(t.id);
+    source.push_back(t.source_depot);
+    target.push_back(t.target_clinic);
+    urgency.push_back(static_cast<int8_t>(t.urgency));
+    restock.push_back(t.restock);
+    created.push_back(t.created_step);
+    deadline.push_back(t.deadline_step);
+    holder.push_back(t.holder);
+    late.push_back(t.late);
+  }
+  return table;
+}
+
+std::string reward_row_names() {
+  std::string names;
+  for (const std::string_view name : kRewardRowNames) {
+    if (!names.empty()) names += ",";
+    names += name;
+  }
+  return names;
+}
+
+void write_final_state(const h5::Group& trajectory_group, const Trajectory& trajectory) {
+  const FinalState& f = trajectory.final_state;
+  const h5::Group group = h5::create_group(trajectory_group, "final_state");
+  const auto fleet = static_cast<hsize_t>(trajectory.fleet_size);
+  h5::write_string_attr(group, "layout",
+                        "the state after the last step; task_id -1 when none, holder -1 "
+                        "while pending; urgency 0 critical, 1 urgent, 2 standard");
+  h5::write_int_attr(group, "step", f.step);
+  h5::write_int_attr(group, "terminated", f.end.terminated ? 1 : 0);
+  h5::write_int_attr(group, "truncated", f.end.truncated ? 1 : 0);
+  h5::write_int_attr(group, "success", f.end.success ? 1 : 0);
+  h5::write_array<int16_t>(group, "positions", std::span<const int16_t>(f.positions), {fleet, 2});
+  h5::write_array<int8_t>(group, "payload", std::span<const int8_t>(f.payload), {fleet});
+  h5::write_array<float>(group, "battery_wh", std::span<const float>(f.battery_wh), {fleet});
+  h5::write_array<int32_t>(group, "task_id", std::span<const int32_t>(f.task_id), {fleet});
+  h5::write_array<uint8_t>(group, "grounded", std::span<const uint8_t>(f.grounded), {fleet});
+  h5::write_array<float>(group, "inventory", std::span<const float>(f.inventory),
+                         {static_cast<hsize_t>(trajectory.clinics)});
+  h5::write_table(group, "tasks", active_task_table(f.tasks));
+}
+
 void write_trajectory(h5::File& file, const Trajectory& trajectory) {
   const h5::Group group =
       h5::create_group(file, "eval/trajectories/" + std::to_string(trajectory.episode));
   const auto steps = static_cast<hsize_t>(trajectory.steps);
   const auto fleet = static_cast<hsize_t>(trajectory.fleet_size);
   h5::write_string_attr(group, "layout",
-                        "row t: state when actions[t] was chosen, rewards[t] its outcome; "
-                        "urgency 0 critical, 1 urgent, 2 standard; -1 means never");
+                        "row t: state when actions[t] was chosen, rewards[t] and "
+                        "reward_rows[t] its outcome; urgency 0 critical, 1 urgent, 2 standard; "
+                        "-1 means never");
   h5::write_array<int16_t>(group, "positions", std::span<const int16_t>(trajectory.positions),
                            {steps, fleet, 2});
   h5::write_array<int8_t>(group, "actions", std::span<const int8_t>(trajectory.actions),
@@ -100,7 +157,19 @@ void write_trajectory(h5::File& file, const Trajectory& trajectory) {
                          {steps, fleet});
   h5::write_array<int8_t>(group, "payload", std::span<const int8_t>(trajectory.payload),
                           {steps, fleet});
+  h5::write_array<float>(group, "battery_wh", std::span<const float>(trajectory.battery_wh),
+                         {steps, fleet});
+  h5::write_array<float>(group, "inventory", std::span<const float>(trajectory.inventory),
+                         {steps, static_cast<hsize_t>(trajectory.clinics)});
+  h5::write_array<float>(group, "observations", std::span<const float>(trajectory.observations),
+                         {steps, fleet, static_cast<hsize_t>(trajectory.observation_size)});
+  h5::write_string_attr(h5::open_dataset(group, "observations"), "layout",
+                        trajectory.observation_layout);
+  h5::write_array<float>(group, "reward_rows", std::span<const float>(trajectory.reward_rows),
+                         {steps, fleet, static_cast<hsize_t>(kRewardRowCount)});
+  h5::write_string_attr(h5::open_dataset(group, "reward_rows"), "rows", reward_row_names());
   h5::write_table(group, "tasks", task_table(trajectory.tasks));
+  write_final_state(group, trajectory);
 }
 
 }  // namespace
