@@ -3,6 +3,8 @@
 // env_tasks.cpp and env_comm.cpp; the observation in observation.cpp.
 #include "core/env/env.h"
 
+#include "core/env/observation_layout.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -43,10 +45,9 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
 }
 
 int Env::observation_size(const EnvConfig& config) {
-  constexpr int kOwn = 5, kPerOther = 3, kPerPending = 9, kHeld = 6, kDepot = 2, kClinic = 2,
-                kGlobal = 3;
-  return kOwn + kPerOther * (config.fleet_size - 1) + kPerPending * config.obs_pending_tasks +
-         kHeld + kDepot + kClinic + kGlobal + (config.obs_mission_progress ? 1 : 0);
+  int size = 0;
+  for (const ObservationBlock& block : observation_blocks(config)) size += block.size;
+  return size;
 }
 
 void Env::reset(uint64_t seed) {
