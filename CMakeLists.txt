@@ -30,6 +30,15 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
+# oneDNN runs the bf16 matrix products on AMX (core/nn/gemm_bf16.cpp, nn.precision).
+find_package(dnnl 2.6 CONFIG QUIET)
+if(NOT dnnl_FOUND)
+  message(FATAL_ERROR "oneDNN (2.6 or later) not found: install Debian's libdnnl-dev "
+                      "(scripts/setup.sh does) or set dnnl_DIR to its lib/cmake/dnnl folder")
+endif()
+# Debian's oneDNN threads with OpenMP; core/nn calls omp_set_num_threads to keep it on the
+# calling thread, so it links libgomp itself (no -fopenmp: our code has no OpenMP regions).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # Everything a user needs at run time is compiled in (scenario, presets), so the
 # binary never reads the source tree.
@@ -75,6 +84,7 @@ target_include_directories(uavmarl_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(uavmarl_core
   PUBLIC Eigen3::Eigen TBB::tbb Boost::headers Threads::Threads ${HDF5_C_LIBRARIES})
 target_include_directories(uavmarl_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(uavmarl_core PRIVATE DNNL::dnnl ${OpenMP_CXX_LIBRARIES})
 
 # algorithms: learning algorithms built into the executable.
 file(GLOB_RECURSE UAVMARL_ALGO_SOURCES CONFIGURE_DEPENDS algorithms/*.cpp)

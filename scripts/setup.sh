@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   g++ cmake ninja-build git pkg-config
   libeigen3-dev libboost-dev libboost-program-options-dev
-  libhdf5-dev hdf5-tools libtbb-dev libgtest-dev
+  libhdf5-dev hdf5-tools libtbb-dev libgtest-dev libdnnl-dev
   python3 python3-h5py python3-pandas python3-matplotlib
 )
 
