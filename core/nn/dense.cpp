@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "core/nn/gemm.h"
 #include "core/nn/init.h"
@@ -16,15 +17,23 @@ void check_shape(const char* what, Index rows, Index cols, Index want_rows, Inde
   }
 }
 
+// Batches of at most this many columns stay fp32 in a bf16 layer: acting for 8 UAVs, and
+// any batch where rounding W to bf16 costs more than bf16 saves. The paper's actor
+// (48 -> 512-256-128 -> 5), its four forward products, one thread, Xeon with AMX, medians
+// of 7 in one run on a loaded machine: batch 8: f32 49 us, bf16 102 us (62 us even with W
+// already in bf16); batch 16: f32 117 us, bf16 121 us; batch 32: f32 313 us, bf16 166 us.
+constexpr Index kFp32MaxBatch = 16;
+
 }  // namespace
 
 template <class S>
 Dense<S>::Dense(ParameterSet<S>& params, std::string_view name, Index input_size, Index output_size,
-                Activation activation, bool needs_input_grad)
+                Activation activation, bool needs_input_grad, Precision precision)
     : weight_(&params.add(std::string(name) + "/weight", output_size, input_size)),
       bias_(&params.add(std::string(name) + "/bias", output_size, 1)),
       activation_(activation),
       needs_input_grad_(needs_input_grad),
+      precision_(std::is_same_v<S, float> ? precision : Precision::kF32),
       output_(output_size),
       pre_activation_grad_(activation == Activation::kIdentity ? 0 : output_size),
       input_grad_(needs_input_grad ? input_size : 0) {}
@@ -52,6 +61,16 @@ ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input) {
   input_stride_ = input.outerStride();
   MatrixMap<S> y = output_.view();
   y.colwise() = bias_->value.col(0);  // the product accumulates onto the bias
+  bf16_pass_ = precision_ == Precision::kBf16 && input.cols() > kFp32MaxBatch;
+  if constexpr (std::is_same_v<S, float>) {
+    if (bf16_pass_) {
+      weight_bf16_.assign(weight_->value);
+      input_bf16_.assign(input);
+      add_product_bf16(weight_bf16_, Op::kPlain, input_bf16_, Op::kPlain, y);
+      activate<S>(activation_, y);
+      return output();
+    }
+  }
   add_product<S>(weight_->value, Op::kPlain, input, Op::kPlain, y);
   activate<S>(activation_, y);
   return output();
@@ -72,6 +91,18 @@ void Dense<S>::backward(const ConstMatrixRef<S>& output_grad) {
 
 template <class S>
 void Dense<S>::accumulate_grads(const ConstMatrixRef<S>& grad_z) {
+  if constexpr (std::is_same_v<S, float>) {
+    if (bf16_pass_) {
+      grad_bf16_.assign(grad_z);
+      add_product_bf16(grad_bf16_, Op::kPlain, input_bf16_, Op::kTransposed, weight_->grad);
+      bias_->grad.noalias() += grad_z.rowwise().sum();
+      if (!needs_input_grad_) return;
+      MatrixMap<S> grad_x = input_grad_.view();
+      grad_x.setZero();
+      add_product_bf16(weight_bf16_, Op::kTransposed, grad_bf16_, Op::kPlain, grad_x);
+      return;
+    }
+  }
   add_product<S>(grad_z, Op::kPlain, input(), Op::kTransposed, weight_->grad);
   bias_->grad.noalias() += grad_z.rowwise().sum();
   if (!needs_input_grad_) return;

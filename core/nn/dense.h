@@ -12,13 +12,21 @@
 // The output buffer starts as the broadcast bias, the product W x accumulates onto it
 // (add_product, gemm.h: no allocation per call) and the activation is applied in place.
 // Buffers are BatchMatrix: the first batch of a size allocates, every later one reuses.
+//
+// In Precision::kBf16 (precision.h; float layers only) the products of a training batch
+// run in bf16 with fp32 accumulation: forward() rounds W and the input to bf16 once, and
+// backward() reuses both (W^T G, G X^T) with the output gradient rounded once for its two
+// products. The fp32 W stays the master copy. Acting batches (at most kFp32MaxBatch
+// columns) stay fp32: measured faster there (dense.cpp).
 #pragma once
 
 #include <string_view>
 
 #include "core/env/rng.h"
 #include "core/nn/activation.h"
+#include "core/nn/gemm.h"
 #include "core/nn/parameter_set.h"
+#include "core/nn/precision.h"
 #include "core/nn/tensor.h"
 
 namespace uavmarl::nn {
@@ -28,7 +36,7 @@ class Dense {
  public:
   // Registers NAME/weight (out x in) and NAME/bias (out x 1) in PARAMS, both zero.
   Dense(ParameterSet<S>& params, std::string_view name, Index input_size, Index output_size,
-        Activation activation, bool needs_input_grad);
+        Activation activation, bool needs_input_grad, Precision precision = Precision::kF32);
   Dense(Dense&&) noexcept = default;
   Dense& operator=(Dense&&) noexcept = default;
 
@@ -41,6 +49,7 @@ class Dense {
   Index output_size() const { return weight_->value.rows(); }
   Activation activation() const { return activation_; }
   bool needs_input_grad() const { return needs_input_grad_; }
+  Precision precision() const { return precision_; }
 
   // Sizes the buffers for BATCH columns; forward() does this itself.
   void resize_batch(Index batch);
@@ -73,6 +82,9 @@ class Dense {
   Parameter<S>* bias_;
   Activation activation_;
   bool needs_input_grad_;
+  Precision precision_;
+  bool bf16_pass_ = false;  // the last forward() ran in bf16: backward() does too
+  Bf16Matrix weight_bf16_, input_bf16_, grad_bf16_;
   const S* input_data_ = nullptr;
   Index input_stride_ = 0;
   BatchMatrix<S> output_;

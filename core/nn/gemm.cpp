@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace uavmarl::nn {
 namespace {
@@ -203,8 +204,27 @@ void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b
   }
 }
 
+template <class S>
+void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
+                 MatrixRef<S> c, Precision precision) {
+  if constexpr (std::is_same_v<S, float>) {
+    if (precision == Precision::kBf16) {
+      thread_local Bf16Matrix a16, b16;
+      a16.assign(a);
+      b16.assign(b);
+      add_product_bf16(a16, op_a, b16, op_b, c);
+      return;
+    }
+  }
+  add_product<S>(a, op_a, b, op_b, c);
+}
+
 template void add_product<float>(const ConstMatrixRef<float>&, Op, const ConstMatrixRef<float>&, Op,
                                  MatrixRef<float>);
+template void add_product<float>(const ConstMatrixRef<float>&, Op, const ConstMatrixRef<float>&, Op,
+                                 MatrixRef<float>, Precision);
+template void add_product<double>(const ConstMatrixRef<double>&, Op, const ConstMatrixRef<double>&,
+                                  Op, MatrixRef<double>, Precision);
 template void add_product<double>(const ConstMatrixRef<double>&, Op, const ConstMatrixRef<double>&,
                                   Op, MatrixRef<double>);
 

@@ -7,8 +7,21 @@
 // would choose) runs on packing buffers kept per thread, which grow to the largest
 // product the thread has seen and are then reused. Products with a single row or column
 // go to Eigen's GEMV, which needs no buffers.
+//
+// Mixed precision (precision.h): with Precision::kBf16 the operands are rounded to bf16
+// (round to nearest even) and oneDNN's matmul multiplies them on the CPU's matrix unit
+// (AMX), accumulating in fp32 into the fp32 C. A layer that uses the same operand in two
+// products (the weights forward and backward, its input forward and in dW) converts it
+// once into a Bf16Matrix and passes that. oneDNN runs single-threaded on the calling
+// thread (the pools parallelise across products, not within one), so a product's bits
+// do not depend on the thread count; its primitives are created once per shape and
+// thread and reused.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
+#include "core/nn/precision.h"
 #include "core/nn/tensor.h"
 
 namespace uavmarl::nn {
@@ -20,5 +33,33 @@ enum class Op { kPlain, kTransposed };
 template <class S>
 void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
                  MatrixRef<S> c);
+
+// The same in PRECISION; double products are always double. bf16 rounds both operands on
+// every call: layers that reuse an operand convert it once (Bf16Matrix) instead.
+template <class S>
+void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
+                 MatrixRef<S> c, Precision precision);
+
+// A column-major, contiguous bf16 copy of an fp32 matrix; grows to the largest size it
+// has held and is then reused (no allocation in steady state).
+class Bf16Matrix {
+ public:
+  void assign(const ConstMatrixRef<float>& x);
+  Index rows() const { return rows_; }
+  Index cols() const { return cols_; }
+  const std::uint16_t* data() const { return storage_.data(); }
+  // Back to fp32 (tests).
+  Matrix<float> to_float() const;
+
+ private:
+  std::vector<std::uint16_t> storage_;
+  Index rows_ = 0;
+  Index cols_ = 0;
+};
+
+// C += op(A) op(B) with bf16 operands and fp32 accumulation, on a CPU with AMX
+// (precision.h: resolve_precision() refuses bf16 elsewhere).
+void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
+                      MatrixRef<float> c);
 
 }  // namespace uavmarl::nn

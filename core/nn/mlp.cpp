@@ -22,7 +22,7 @@ Mlp<S>::Mlp(ParameterSet<S>& params, std::string_view prefix, const MlpSpec& spe
     }
     layers_.emplace_back(params, std::string(prefix) + "/" + std::to_string(i), in, out,
                          last ? spec.output_activation : spec.hidden_activation,
-                         i > 0 || spec.needs_input_grad);
+                         i > 0 || spec.needs_input_grad, spec.precision);
     in = out;
   }
 }

@@ -15,6 +15,7 @@
 #include "core/nn/activation.h"
 #include "core/nn/dense.h"
 #include "core/nn/parameter_set.h"
+#include "core/nn/precision.h"
 #include "core/nn/tensor.h"
 
 namespace uavmarl::nn {
@@ -26,11 +27,14 @@ struct MlpSpec {
   Activation hidden_activation = Activation::kTanh;
   Activation output_activation = Activation::kIdentity;
   bool needs_input_grad = false;
+  Precision precision = Precision::kF32;  // of the products (precision.h; float only)
 
   // RLlib's FC net as the algorithms use it: tanh hidden layers, linear output, no input
   // gradient (hidden sizes come from configuration keys as ints).
-  static MlpSpec tanh_net(Index inputs, const std::vector<int>& hidden, Index outputs) {
+  static MlpSpec tanh_net(Index inputs, const std::vector<int>& hidden, Index outputs,
+                          Precision precision = Precision::kF32) {
     MlpSpec spec;
+    spec.precision = precision;
     spec.input_size = inputs;
     spec.hidden_sizes.assign(hidden.begin(), hidden.end());
     spec.output_size = outputs;

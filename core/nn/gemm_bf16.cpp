@@ -1,0 +1,185 @@
+// The bf16 products of gemm.h on oneDNN's matmul (brgemm kernels on AMX tiles).
+//
+// oneDNN computes dst(M x N) = src(M x K) weights(K x N), row-major by default. Our C is
+// column-major, so C += op(A) op(B) is computed as its transpose, C^T += op(B)^T op(A)^T:
+// a column-major m x n C with leading dimension ldc is exactly a row-major n x m dst with
+// row stride ldc, and a contiguous column-major operand is a row-major matrix of its
+// transpose; a transposed operand is described by swapped strides, never copied. The
+// fp32 destination accumulates through the post-op sum (C = 1 C + product).
+#include <immintrin.h>
+#include <omp.h>
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <tuple>
+
+#include <oneapi/dnnl/dnnl.hpp>
+
+#include "core/nn/gemm.h"
+
+namespace uavmarl::nn {
+namespace {
+
+// fp32 -> bf16, round to nearest even; NaN stays a (quiet) NaN.
+inline std::uint16_t to_bf16(float x) {
+  std::uint32_t bits;
+  __builtin_memcpy(&bits, &x, sizeof bits);
+  if ((bits & 0x7fffffffu) > 0x7f800000u) return static_cast<std::uint16_t>((bits >> 16) | 0x40);
+  bits += 0x7fffu + ((bits >> 16) & 1u);
+  return static_cast<std::uint16_t>(bits >> 16);
+}
+
+void convert_portable(const float* in, Index n, std::uint16_t* out) {
+  for (Index i = 0; i < n; ++i) out[i] = to_bf16(in[i]);
+}
+
+// The same with avx512_bf16's vcvtneps2bf16 (every AMX CPU has it), chosen at run time:
+// twice the portable loop's speed for a 512 x 256 weight matrix. Identical bits but for
+// fp32 denormals, which the instruction flushes to zero.
+__attribute__((target("avx512f,avx512bf16,avx512vl"))) void convert_avx512_bf16(
+    const float* in, Index n, std::uint16_t* out) {
+  Index i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m256bh v = _mm512_cvtneps_pbh(_mm512_loadu_ps(in + i));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + i), reinterpret_cast<const __m256i&>(v));
+  }
+  for (; i < n; ++i) out[i] = to_bf16(in[i]);
+}
+
+void convert(const float* in, Index n, std::uint16_t* out) {
+  static const bool vector = detected_cpu_features().avx512_bf16;
+  if (vector) {
+    convert_avx512_bf16(in, n, out);
+  } else {
+    convert_portable(in, n, out);
+  }
+}
+
+using dnnl::memory;
+
+// One primitive per product shape, with its memory objects, whose data handles are set
+// per call, and its scratchpad.
+struct Product {
+  dnnl::matmul primitive;
+  memory src, weights, dst, scratchpad;
+  std::vector<unsigned char> scratchpad_storage;
+};
+
+using ShapeKey = std::tuple<Index, Index, Index, bool, bool, Index>;  // m, n, k, ta, tb, ldc
+
+// Everything oneDNN needs on one thread. oneDNN 2.6 as Debian builds it threads with
+// OpenMP: limiting this thread's OpenMP team to itself, before the first primitive is
+// created, makes every product single-threaded, hence bit-reproducible whichever pool
+// thread runs it.
+class ThreadContext {
+ public:
+  ThreadContext() : engine_(engine()), stream_(engine_) {}
+
+  static dnnl::engine& engine() {
+    static dnnl::engine cpu(dnnl::engine::kind::cpu, 0);
+    return cpu;
+  }
+
+  Product& product(Index m, Index n, Index k, bool ta, bool tb, Index ldc) {
+    const ShapeKey key{m, n, k, ta, tb, ldc};
+    auto found = products_.find(key);
+    if (found != products_.end()) return *found->second;
+    return *products_.emplace(key, create(m, n, k, ta, tb, ldc)).first->second;
+  }
+
+  dnnl::stream& stream() { return stream_; }
+
+ private:
+  std::unique_ptr<Product> create(Index m, Index n, Index k, bool ta, bool tb, Index ldc) {
+    using dt = memory::data_type;
+    // src = op(B)^T, n x k: B stored k x n (plain) is row-major n x k; B stored n x k
+    // (transposed) is its column-major form.
+    const memory::desc src(memory::dims{n, k}, dt::bf16,
+                           tb ? memory::dims{1, n} : memory::dims{k, 1});
+    // weights = op(A)^T, k x m: A stored m x k (plain) is row-major k x m; A stored k x m
+    // (transposed) is its column-major form.
+    const memory::desc weights(memory::dims{k, m}, dt::bf16,
+                               ta ? memory::dims{1, k} : memory::dims{m, 1});
+    const memory::desc dst(memory::dims{n, m}, dt::f32, memory::dims{ldc, 1});
+    dnnl::post_ops sum;
+    sum.append_sum(1.0f);
+    dnnl::primitive_attr attr;
+    attr.set_post_ops(sum);
+    attr.set_scratchpad_mode(dnnl::scratchpad_mode::user);
+    const dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(src, weights, dst), attr, engine_);
+    auto p = std::make_unique<Product>();
+    p->primitive = dnnl::matmul(pd);
+    p->src = memory(src, engine_, DNNL_MEMORY_NONE);
+    p->weights = memory(weights, engine_, DNNL_MEMORY_NONE);
+    p->dst = memory(dst, engine_, DNNL_MEMORY_NONE);
+    p->scratchpad_storage.resize(pd.scratchpad_desc().get_size() + 64);
+    p->scratchpad = memory(pd.scratchpad_desc(), engine_, p->scratchpad_storage.data());
+    return p;
+  }
+
+  static int single_threaded() {
+    omp_set_num_threads(1);
+    return 1;
+  }
+
+  int threads_ = single_threaded();
+  dnnl::engine engine_;
+  dnnl::stream stream_;
+  std::map<ShapeKey, std::unique_ptr<Product>> products_;
+};
+
+ThreadContext& thread_context() {
+  thread_local ThreadContext context;
+  return context;
+}
+
+}  // namespace
+
+void Bf16Matrix::assign(const ConstMatrixRef<float>& x) {
+  rows_ = x.rows();
+  cols_ = x.cols();
+  const auto size = static_cast<size_t>(rows_ * cols_);
+  if (storage_.size() < size) storage_.resize(size);
+  if (x.outerStride() == rows_) {
+    convert(x.data(), rows_ * cols_, storage_.data());
+    return;
+  }
+  for (Index j = 0; j < cols_; ++j)
+    convert(x.data() + j * x.outerStride(), rows_, &storage_[j * rows_]);
+}
+
+Matrix<float> Bf16Matrix::to_float() const {
+  Matrix<float> x(rows_, cols_);
+  for (Index i = 0; i < rows_ * cols_; ++i) {
+    const std::uint32_t bits = static_cast<std::uint32_t>(storage_[i]) << 16;
+    __builtin_memcpy(x.data() + i, &bits, sizeof bits);
+  }
+  return x;
+}
+
+void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
+                      MatrixRef<float> c) {
+  const bool ta = op_a == Op::kTransposed;
+  const bool tb = op_b == Op::kTransposed;
+  const Index m = ta ? a.cols() : a.rows();
+  const Index k = ta ? a.rows() : a.cols();
+  const Index kb = tb ? b.cols() : b.rows();
+  const Index n = tb ? b.rows() : b.cols();
+  if (k != kb || c.rows() != m || c.cols() != n) {
+    throw std::invalid_argument("bf16 product of " + shape_text(m, k) + " and " +
+                                shape_text(kb, n) + " into " + shape_text(c.rows(), c.cols()));
+  }
+  if (m == 0 || n == 0 || k == 0) return;
+  ThreadContext& context = thread_context();
+  Product& p = context.product(m, n, k, ta, tb, c.outerStride());
+  p.src.set_data_handle(const_cast<std::uint16_t*>(b.data()));
+  p.weights.set_data_handle(const_cast<std::uint16_t*>(a.data()));
+  p.dst.set_data_handle(c.data());
+  p.primitive.execute(context.stream(), {{DNNL_ARG_SRC, p.src},
+                                         {DNNL_ARG_WEIGHTS, p.weights},
+                                         {DNNL_ARG_DST, p.dst},
+                                         {DNNL_ARG_SCRATCHPAD, p.scratchpad}});
+}
+
+}  // namespace uavmarl::nn
