@@ -4,6 +4,7 @@
 #include "cli/options.h"
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
+#include "core/nn/precision.h"
 #include "core/sweep/sweep_keys.h"
 #include "core/train/train_keys.h"
 #include "plugins/plugin_loader.h"
@@ -27,6 +28,7 @@ config::Schema run_schema(const Registry& registry) {
   config::declare_run_keys(schema);
   declare_train_keys(schema);
   declare_env_keys(schema);
+  nn::declare_nn_keys(schema);
   for (const AlgorithmEntry* entry : registry.algorithms()) {
     if (entry->declare_keys) entry->declare_keys(schema);
   }

@@ -9,9 +9,10 @@
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
 #include "core/nn/parameter_io.h"
+#include "core/nn/precision.h"
 #include "core/registry.h"
-#include "core/train/shaping_gamma.h"
 #include "core/train/rng_io.h"
+#include "core/train/shaping_gamma.h"
 
 namespace uavmarl {
 namespace {
@@ -26,7 +27,8 @@ A2c::A2c(const TrainContext& context)
       train_(train_settings_from(context.config)),
       rng_(derive_seed(context.seed, kSampleStream)),
       net_(std::make_unique<ActorCritic>(Env::observation_size(context.env), config_.hidden,
-                                         derive_seed(context.seed, kInitStream))),
+                                         derive_seed(context.seed, kInitStream),
+                                         nn::precision_from(context.config))),
       adam_(net_->params()),
       envs_(context.env, context.scenario, train_.envs(), derive_seed(context.seed, kEnvStream)),
       rollout_(envs_.agents(), config_.rollout_fragment_length, envs_.observation_size()) {

@@ -5,11 +5,13 @@
 
 namespace uavmarl {
 
-ActorCritic::ActorCritic(int observation_size, const std::vector<int>& hidden, uint64_t init_seed)
+ActorCritic::ActorCritic(int observation_size, const std::vector<int>& hidden, uint64_t init_seed,
+                         nn::Precision precision)
     : owned_(std::make_unique<nn::ParameterSet<float>>()),
       params_(owned_.get()),
-      actor_(*params_, "actor", nn::MlpSpec::tanh_net(observation_size, hidden, kActionCount)),
-      critic_(*params_, "critic", nn::MlpSpec::tanh_net(observation_size, hidden, 1)) {
+      actor_(*params_, "actor",
+             nn::MlpSpec::tanh_net(observation_size, hidden, kActionCount, precision)),
+      critic_(*params_, "critic", nn::MlpSpec::tanh_net(observation_size, hidden, 1, precision)) {
   Rng init_rng(init_seed);
   actor_.init_normc(init_rng, 1.0f, 0.01f);
   critic_.init_normc(init_rng, 1.0f, 1.0f);

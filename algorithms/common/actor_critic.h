@@ -14,8 +14,10 @@ namespace uavmarl {
 
 class ActorCritic final : public PolicyValueNet {
  public:
-  // Weights drawn from Rng(init_seed), layer by layer from the input, actor first.
-  ActorCritic(int observation_size, const std::vector<int>& hidden, uint64_t init_seed);
+  // Weights drawn from Rng(init_seed), layer by layer from the input, actor first;
+  // PRECISION of the products (nn/precision.h: the weights are fp32 either way).
+  ActorCritic(int observation_size, const std::vector<int>& hidden, uint64_t init_seed,
+              nn::Precision precision = nn::Precision::kF32);
 
   nn::ParameterSet<float>& params() override { return *params_; }
   const nn::ParameterSet<float>& params() const override { return *params_; }

@@ -16,6 +16,7 @@
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
 #include "core/nn/parameter_io.h"
+#include "core/nn/precision.h"
 #include "core/registry.h"
 #include "core/train/rng_io.h"
 #include "core/train/shaping_gamma.h"
@@ -33,7 +34,8 @@ std::unique_ptr<PolicyValueNet> make_net(const TrainContext& context, const PpoC
   if (variant.shared_trunk) {
     return std::make_unique<SharedTrunkActorCritic>(obs_size, config.hidden, seed);
   }
-  return std::make_unique<ActorCritic>(obs_size, config.hidden, seed);
+  return std::make_unique<ActorCritic>(obs_size, config.hidden, seed,
+                                       nn::precision_from(context.config));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <ctime>
 
 #include "core/io/attribute.h"
+#include "core/nn/precision.h"
 #include "core/version.h"
 
 namespace uavmarl {
@@ -38,6 +39,11 @@ void write_run_metadata(h5::File& file, const RunMetadata& metadata) {
   h5::write_string_attr(file, "seed", std::to_string(metadata.seed));
   h5::write_int_attr(file, "threads", metadata.threads);
   h5::write_string_attr(file, "hostname", host_name());
+  if (!metadata.nn_precision.empty()) {
+    h5::write_string_attr(file, "nn_precision", metadata.nn_precision);
+  }
+  h5::write_string_attr(file, "cpu_isa", nn::detected_cpu_features().isa());
+  h5::write_string_attr(file, "onednn_version", nn::onednn_version());
 }
 
 }  // namespace uavmarl

@@ -3,6 +3,7 @@
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
 #include "core/exec/threads.h"
+#include "core/nn/precision.h"
 #include "core/results/eval_writer.h"
 #include "core/results/run_metadata.h"
 #include "core/results/scenario_writer.h"
@@ -67,7 +68,8 @@ EvalJobResult run_eval_job(const EvalJob& job) {
     return result;  // OUT removes its partial file
   }
   write_run_metadata(out.file(), {job.command_line, config.to_ini(), result.policy,
-                                  static_cast<uint64_t>(run.seed), job.threads});
+                                  static_cast<uint64_t>(run.seed), job.threads,
+                                  nn::precision_name(nn::precision_from(config))});
   write_scenario(out.file(), *scenario);
   write_eval(out.file(), result.eval,
              {result.policy, job.checkpoint, settings.stochastic, env.fleet_size});

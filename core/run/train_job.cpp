@@ -11,6 +11,7 @@
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 #include "core/io/table_io.h"
+#include "core/nn/precision.h"
 #include "core/results/eval_writer.h"
 #include "core/results/scenario_writer.h"
 #include "core/run/eval_job.h"
@@ -50,7 +51,12 @@ struct RunPlan {
         train(train_settings_from(config)),
         eval(config::eval_settings_from(config)),
         seed(static_cast<uint64_t>(config::run_settings_from(config).seed)),
-        metadata{std::move(command_line), config.to_ini(), entry.name, seed, job.threads} {}
+        metadata{std::move(command_line),
+                 config.to_ini(),
+                 entry.name,
+                 seed,
+                 job.threads,
+                 nn::precision_name(nn::precision_from(config))} {}
 
   std::unique_ptr<Algorithm> make_algorithm() const {
     return entry.make(TrainContext{config, env, scenario, seed});
