@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/exec/threads.h"
 #include "core/io/atomic_file.h"
+#include "core/nn/precision.h"
 #include "core/results/bench_writer.h"
 #include "core/results/run_metadata.h"
 
@@ -24,11 +25,11 @@ const CommandOptions kBenchOptions{.switches = {{"overwrite", "replace an existi
                                    .values = {}};
 
 void print_rows(const std::vector<BenchRow>& rows) {
-  std::printf("  %-20s %5s %7s %16s %16s %16s %8s\n", "figure", "N", "threads", "median", "min",
+  std::printf("  %-25s %5s %7s %16s %16s %16s %8s\n", "figure", "N", "threads", "median", "min",
               "max", "ratio");
   for (const BenchRow& r : rows) {
     const int decimals = r.median < 1000 ? 1 : 0;  // latencies in us, rates in the millions
-    std::printf("  %-20s %5d %7d %16.*f %16.*f %16.*f %8.2f  %s\n", r.name.c_str(), r.fleet_size,
+    std::printf("  %-25s %5d %7d %16.*f %16.*f %16.*f %8.2f  %s\n", r.name.c_str(), r.fleet_size,
                 r.threads, decimals, r.median, decimals, r.min, decimals, r.max, r.ratio,
                 r.unit.c_str());
   }
@@ -115,16 +116,28 @@ int run_bench(const Args& args) {
   } else {
     NnBenchOptions options;
     options.repeats = settings.repeats;
+    options.threads = all_threads;
+    const nn::CpuFeatures& cpu = nn::detected_cpu_features();
+    options.precisions = supported_precisions(cpu);
+    std::string precisions;
+    for (nn::Precision p : options.precisions) {
+      precisions += precisions.empty() ? "" : ", ";
+      precisions += nn::precision_name(p);
+    }
     std::printf(
-        "bench nn: PPO's SGD on 48 -> 512-256-128 actor and critic, minibatch %d, one "
-        "thread, median of %d runs (ratio: SGD over the matrix products alone)\n",
-        options.minibatch, options.repeats);
+        "bench nn: PPO's SGD on 48 -> 512-256-128 actor and critic, minibatch %d, 1 and %d "
+        "threads, median of %d runs (ratio: SGD over the matrix products alone)\n"
+        "  precisions: %s (nn.precision resolves to %s; cpu_isa %s, oneDNN %s)\n",
+        options.minibatch, all_threads, options.repeats, precisions.c_str(),
+        nn::precision_name(nn::precision_from(parsed.config)), cpu.isa().c_str(),
+        nn::onednn_version().c_str());
     rows = bench_nn(options);
   }
   print_rows(rows);
   if (out) {
     write_run_metadata(out->file(), {parsed.command_line, parsed.config.to_ini(), "bench-" + suite,
-                                     static_cast<uint64_t>(run.seed), all_threads});
+                                     static_cast<uint64_t>(run.seed), all_threads,
+                                     nn::precision_name(nn::precision_from(parsed.config))});
     write_bench(out->file(), rows);
     out->commit();
     std::printf("results: %s\n", run.out.c_str());

@@ -1,6 +1,11 @@
 #include "core/bench/nn_bench.h"
 
 #include <chrono>
+#include <memory>
+#include <string>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "core/env/env.h"
 #include "core/env/rng.h"
@@ -15,6 +20,7 @@ namespace uavmarl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using nn::Precision;
 
 // Runs FN repeatedly for about SECONDS; returns calls per second.
 template <class Fn>
@@ -33,10 +39,15 @@ double rate(double seconds, Fn&& fn) {
 
 // The matrix products of one SGD step of one MLP: per layer, forward W X, backward
 // dW = G X^T and (but for the first layer) dX = W^T G. The grads are overwritten by the
-// forward product: only the timing matters here.
+// forward product: only the timing matters here. In bf16 the operands are converted
+// once, beforehand: the ceiling is the matrix unit's, conversions excluded.
 struct ProductShapes {
   std::vector<nn::Matrix<float>> weights, inputs, grads, weight_grads, input_grads;
-  ProductShapes(int inputs_size, const std::vector<int>& hidden, int outputs, int batch, Rng& rng) {
+  std::vector<nn::Bf16Matrix> weights16, inputs16, grads16;
+  Precision precision;
+  ProductShapes(int inputs_size, const std::vector<int>& hidden, int outputs, int batch, Rng& rng,
+                Precision p)
+      : precision(p) {
     std::vector<int> sizes = {inputs_size};
     sizes.insert(sizes.end(), hidden.begin(), hidden.end());
     sizes.push_back(outputs);
@@ -49,83 +60,191 @@ struct ProductShapes {
       nn::fill_normal<float>(rng, weights.back());
       nn::fill_normal<float>(rng, inputs.back());
       nn::fill_normal<float>(rng, grads.back());
+      weights16.emplace_back().assign(weights.back());
+      inputs16.emplace_back().assign(inputs.back());
+      grads16.emplace_back().assign(grads.back());
     }
   }
-  // Through the layers' own product kernel (nn/gemm.h), so the ratio isolates everything
+  // Through the layers' own product kernels (nn/gemm.h), so the ratio isolates everything
   // else a training step does.
   void run() {
     using nn::Op;
     for (size_t l = 0; l < weights.size(); ++l) {
       grads[l].setZero();
-      nn::add_product<float>(weights[l], Op::kPlain, inputs[l], Op::kPlain, grads[l]);
       weight_grads[l].setZero();
+      if (l > 0) input_grads[l].setZero();
+      if (precision == Precision::kBf16) {
+        nn::add_product_bf16(weights16[l], Op::kPlain, inputs16[l], Op::kPlain, grads[l]);
+        nn::add_product_bf16(grads16[l], Op::kPlain, inputs16[l], Op::kTransposed, weight_grads[l]);
+        if (l > 0) {
+          nn::add_product_bf16(weights16[l], Op::kTransposed, grads16[l], Op::kPlain,
+                               input_grads[l]);
+        }
+        continue;
+      }
+      nn::add_product<float>(weights[l], Op::kPlain, inputs[l], Op::kPlain, grads[l]);
       nn::add_product<float>(grads[l], Op::kPlain, inputs[l], Op::kTransposed, weight_grads[l]);
       if (l > 0) {
-        input_grads[l].setZero();
         nn::add_product<float>(weights[l], Op::kTransposed, grads[l], Op::kPlain, input_grads[l]);
       }
     }
   }
 };
 
-}  // namespace
-
-std::vector<BenchRow> bench_nn(const NnBenchOptions& o) {
-  Rng rng(2024);
+// PPO's learner on one thread: actor and critic, one Adam over both.
+struct Learner {
   nn::ParameterSet<float> params;
-  nn::Mlp<float> actor(params, "actor",
-                       nn::MlpSpec::tanh_net(o.observation_size, o.hidden, kActionCount));
-  nn::Mlp<float> critic(params, "critic", nn::MlpSpec::tanh_net(o.observation_size, o.hidden, 1));
-  actor.init_normc(rng, 1.0f, 0.01f);
-  critic.init_normc(rng, 1.0f, 1.0f);
-  nn::Adam<float> adam(params);
-  nn::Matrix<float> obs(o.observation_size, o.minibatch), logits_grad(kActionCount, o.minibatch),
-      value_grad(1, o.minibatch);
-  nn::fill_normal<float>(rng, obs);
-  nn::fill_normal<float>(rng, logits_grad);
-  nn::fill_normal<float>(rng, value_grad);
-  logits_grad *= 1e-3f;
-  value_grad *= 1e-3f;
-  auto sgd_step = [&] {
+  nn::Mlp<float> actor, critic;
+  nn::Adam<float> adam;
+  nn::Matrix<float> obs, logits_grad, value_grad;
+
+  Learner(const NnBenchOptions& o, Precision p, uint64_t seed)
+      : actor(params, "actor",
+              nn::MlpSpec::tanh_net(o.observation_size, o.hidden, kActionCount, p)),
+        critic(params, "critic", nn::MlpSpec::tanh_net(o.observation_size, o.hidden, 1, p)),
+        adam(params),
+        obs(o.observation_size, o.minibatch),
+        logits_grad(kActionCount, o.minibatch),
+        value_grad(1, o.minibatch) {
+    Rng rng(seed);
+    actor.init_normc(rng, 1.0f, 0.01f);
+    critic.init_normc(rng, 1.0f, 1.0f);
+    nn::fill_normal<float>(rng, obs);
+    nn::fill_normal<float>(rng, logits_grad);
+    nn::fill_normal<float>(rng, value_grad);
+    logits_grad *= 1e-3f;
+    value_grad *= 1e-3f;
+  }
+  void sgd_step() {
     params.zero_grad();
     actor.forward(obs);
     actor.backward(logits_grad);
     critic.forward(obs);
     critic.backward(value_grad);
     adam.step(1e-5);
-  };
-  ProductShapes actor_products(o.observation_size, o.hidden, 5, o.minibatch, rng);
-  ProductShapes critic_products(o.observation_size, o.hidden, 1, o.minibatch, rng);
-  auto products = [&] {
-    actor_products.run();
-    critic_products.run();
-  };
-
-  nn::Mlp<float> acting = actor.share_parameters();
-  nn::Matrix<float> acting_obs(o.observation_size, o.acting_batch);
-  nn::fill_normal<float>(rng, acting_obs);
-  nn::Categorical<float> distribution;
-  std::vector<int> actions(o.acting_batch);
-  auto act = [&] {
-    distribution.set_logits(acting.forward(acting_obs));
-    distribution.argmax(actions);
-  };
-
-  // Interleave the repeats, so drift in the machine's speed hits every figure alike.
-  std::vector<double> sgd, ceiling, acting_us;
-  for (int r = 0; r < o.repeats; ++r) {
-    sgd.push_back(rate(o.seconds_per_repeat, sgd_step) * o.minibatch);
-    ceiling.push_back(rate(o.seconds_per_repeat, products) * o.minibatch);
-    acting_us.push_back(1e6 / rate(o.seconds_per_repeat / 2, act));
   }
-  BenchRow sgd_row{"nn", "ppo_sgd", 8, 1, 0, 0, 0, 0, "samples/s", 0};
-  fill_statistics(sgd_row, sgd);
-  BenchRow ceiling_row{"nn", "matmul_ceiling", 8, 1, 0, 0, 0, 0, "samples/s", 1.0};
-  fill_statistics(ceiling_row, ceiling);
-  sgd_row.ratio = sgd_row.median / ceiling_row.median;
-  BenchRow acting_row{"nn", "acting_step_8_uavs", 8, 1, 0, 0, 0, 0, "us", 0};
-  fill_statistics(acting_row, acting_us);
-  return {sgd_row, ceiling_row, acting_row};
+};
+
+// Every figure of one precision, measured once per repeat.
+struct PrecisionBench {
+  Precision precision;
+  std::string suffix;
+  Learner learner;
+  std::vector<std::unique_ptr<Learner>> replicas;  // one per thread
+  ProductShapes actor_products, critic_products, layer_product;
+  nn::Mlp<float> acting;
+  nn::Matrix<float> acting_obs;
+  nn::Categorical<float> distribution;
+  std::vector<int> actions;
+  std::vector<double> sgd, sgd_all, ceiling, gflops, acting_us;
+
+  PrecisionBench(const NnBenchOptions& o, Precision p, Rng& rng)
+      : precision(p),
+        suffix(std::string("_") + nn::precision_name(p)),
+        learner(o, p, 2024),
+        actor_products(o.observation_size, o.hidden, kActionCount, o.minibatch, rng, p),
+        critic_products(o.observation_size, o.hidden, 1, o.minibatch, rng, p),
+        layer_product(512, {}, 256, o.minibatch, rng, p),
+        acting(learner.actor.share_parameters()),
+        acting_obs(o.observation_size, o.acting_batch),
+        actions(o.acting_batch) {
+    nn::fill_normal<float>(rng, acting_obs);
+    for (int t = 0; t < (o.threads > 1 ? o.threads : 0); ++t) {
+      replicas.push_back(std::make_unique<Learner>(o, p, 2024 + t));
+    }
+  }
+
+  void measure(const NnBenchOptions& o, tbb::task_arena& arena) {
+    const double s = o.seconds_per_repeat;
+    sgd.push_back(rate(s, [&] { learner.sgd_step(); }) * o.minibatch);
+    if (!replicas.empty()) {
+      const int n = static_cast<int>(replicas.size());
+      sgd_all.push_back(arena.execute([&] {
+        return rate(s, [&] {
+          tbb::parallel_for(
+              0, n, [&](int t) { replicas[t]->sgd_step(); }, tbb::static_partitioner());
+        });
+      }) * o.minibatch * n);
+    }
+    ceiling.push_back(rate(s,
+                           [&] {
+                             actor_products.run();
+                             critic_products.run();
+                           }) *
+                      o.minibatch);
+    // The forward product of the 512 -> 256 layer alone: 2 x 256 x 512 x batch flops.
+    auto& l = layer_product;
+    auto layer = [&] {
+      l.grads[0].setZero();
+      if (precision == Precision::kBf16) {
+        nn::add_product_bf16(l.weights16[0], nn::Op::kPlain, l.inputs16[0], nn::Op::kPlain,
+                             l.grads[0]);
+      } else {
+        nn::add_product<float>(l.weights[0], nn::Op::kPlain, l.inputs[0], nn::Op::kPlain,
+                               l.grads[0]);
+      }
+    };
+    gflops.push_back(rate(s / 2, layer) * 2.0 * 256 * 512 * o.minibatch * 1e-9);
+    acting_us.push_back(1e6 / rate(s / 2, [&] {
+                          distribution.set_logits(acting.forward(acting_obs));
+                          distribution.argmax(actions);
+                        }));
+  }
+
+  void rows(const NnBenchOptions& o, std::vector<BenchRow>& out) const {
+    BenchRow sgd_row{"nn", "ppo_sgd" + suffix, 8, 1, 0, 0, 0, 0, "samples/s", 0};
+    fill_statistics(sgd_row, sgd);
+    BenchRow ceiling_row{"nn", "matmul_ceiling" + suffix, 8, 1, 0, 0, 0, 0, "samples/s", 1.0};
+    fill_statistics(ceiling_row, ceiling);
+    sgd_row.ratio = sgd_row.median / ceiling_row.median;
+    out.push_back(sgd_row);
+    if (!sgd_all.empty()) {
+      // Ratio: to the one-thread ceiling times the threads.
+      BenchRow all{"nn", "ppo_sgd" + suffix, 8, o.threads, 0, 0, 0, 0, "samples/s", 0};
+      fill_statistics(all, sgd_all);
+      all.ratio = all.median / (ceiling_row.median * o.threads);
+      out.push_back(all);
+    }
+    out.push_back(ceiling_row);
+    BenchRow gflops_row{"nn", "matmul_512x256" + suffix, 8, 1, 0, 0, 0, 0, "GFLOP/s", 0};
+    fill_statistics(gflops_row, gflops);
+    out.push_back(gflops_row);
+    BenchRow acting_row{"nn", "acting_step_8_uavs" + suffix, 8, 1, 0, 0, 0, 0, "us", 0};
+    fill_statistics(acting_row, acting_us);
+    out.push_back(acting_row);
+  }
+};
+
+}  // namespace
+
+std::vector<Precision> supported_precisions(const nn::CpuFeatures& features) {
+  std::vector<Precision> precisions = {Precision::kF32};
+  if (features.amx_usable()) precisions.push_back(Precision::kBf16);
+  return precisions;
+}
+
+std::vector<BenchRow> bench_nn(const NnBenchOptions& o) {
+  Rng rng(2024);
+  std::vector<std::unique_ptr<PrecisionBench>> benches;
+  for (Precision p : o.precisions) benches.push_back(std::make_unique<PrecisionBench>(o, p, rng));
+  tbb::task_arena arena(o.threads > 1 ? o.threads : 1);
+  // Interleave the repeats and the precisions, so drift in the machine's speed hits every
+  // figure alike.
+  for (int r = 0; r < o.repeats; ++r) {
+    for (auto& bench : benches) bench->measure(o, arena);
+  }
+  std::vector<BenchRow> rows;
+  for (const auto& bench : benches) bench->rows(o, rows);
+  if (benches.size() > 1) {
+    // Per repeat, bf16 over f32 (their figures measured side by side), then the median.
+    std::vector<double> ratios;
+    for (int r = 0; r < o.repeats; ++r) ratios.push_back(benches[1]->sgd[r] / benches[0]->sgd[r]);
+    BenchRow ratio{"nn", "ppo_sgd_bf16_over_f32", 8, 1, 0, 0, 0, 0, "x", 0};
+    fill_statistics(ratio, ratios);
+    ratio.ratio = ratio.median;
+    rows.push_back(ratio);
+  }
+  return rows;
 }
 
 }  // namespace uavmarl

@@ -1,15 +1,22 @@
 // `uavmarl bench nn`: the learner's arithmetic on the paper's network (observation of
-// N = 8 UAVs, hidden 512-256-128, tanh, separate actor and critic, minibatch 128, float32):
+// N = 8 UAVs, hidden 512-256-128, tanh, separate actor and critic, minibatch 128), in
+// each precision the CPU supports (f32; bf16 with fp32 accumulation where it has AMX,
+// nn/precision.h), every figure measured in the same run, repeats interleaved:
 //   - SGD throughput in sample-gradient passes per second (forward, backward and an Adam
-//     step of actor and critic over one minibatch, counted as its samples);
-//   - the same matrix products alone, with the same shapes, as the machine's ceiling for
-//     this work, measured in the same run; the ratio of the two is reported;
-//   - the latency of one acting step for 8 UAVs (actor forward and argmax).
+//     step of actor and critic over one minibatch, counted as its samples), on one thread
+//     and on all threads (one independent network per thread);
+//   - the same matrix products alone, with the same shapes, as the ceiling for this work
+//     (bf16: on operands already in bf16), and the ratio of the two;
+//   - the GFLOP/s of the layer-sized product, 256x512 weights by a 512x128 batch
+//     (torch's 128x512 by 512x256);
+//   - the latency of one acting step for 8 UAVs (actor forward and argmax);
+//   - with bf16, the bf16/f32 ratio of the one-thread SGD throughput.
 #pragma once
 
 #include <vector>
 
 #include "core/bench/bench_row.h"
+#include "core/nn/precision.h"
 
 namespace uavmarl {
 
@@ -20,7 +27,12 @@ struct NnBenchOptions {
   int acting_batch = 8;
   int repeats = 5;
   double seconds_per_repeat = 0.5;
+  int threads = 1;  // "all threads"; 1: that figure is not measured again
+  std::vector<nn::Precision> precisions = {nn::Precision::kF32};
 };
+
+// The precisions this CPU runs: f32, and bf16 where it has AMX.
+std::vector<nn::Precision> supported_precisions(const nn::CpuFeatures& features);
 
 std::vector<BenchRow> bench_nn(const NnBenchOptions& options);
 
