@@ -1,0 +1,119 @@
+// PPO in mixed precision (nn.precision = bf16, core/nn/precision.h) on the tiny world: it
+// learns as fp32 does, its curve has the same bits with 1 and 2 threads, a checkpoint
+// trained in one precision evaluates in the other, and result files say what ran. Where
+// the CPU lacks AMX, bf16 is refused with exit code 2 and auto falls back to f32.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "core/io/attribute.h"
+#include "core/io/file.h"
+#include "core/io/table_io.h"
+#include "core/nn/precision.h"
+#include "tests/algorithms/tiny_world.h"
+#include "tests/support/run_command.h"
+
+namespace uavmarl {
+namespace {
+
+using test::kTinyWorld;
+const std::string kTinyPpo =
+    " --algo ppo --ppo.lr 1e-3 --ppo.hidden 64,64 --ppo.num_epochs 8 --ppo.train_batch_size 2000 "
+    "--train.workers 4 --quiet --seed 5";
+
+bool has_bf16() { return nn::detected_cpu_features().amx_usable(); }
+
+#define SKIP_WITHOUT_BF16()                                                                   \
+  if (!has_bf16()) {                                                                          \
+    GTEST_SKIP() << "this CPU cannot run bf16 (" << nn::detected_cpu_features().isa() << ")"; \
+  }
+
+TEST(PpoBf16, BeatsRandomClearlyOnTheTinyWorld) {
+  SKIP_WITHOUT_BF16();
+  test::ScratchDir dir;
+  // The margins of PpoLearning.BeatsRandomClearlyOnTheTinyWorld.
+  const test::VersusRandom v =
+      test::train_versus_random(dir, kTinyPpo + " --nn.precision bf16 --train.env_steps 120000");
+  EXPECT_GT(v.learned_return, v.random_return + 300.0)
+      << v.learned_return << " vs " << v.random_return;
+  EXPECT_GT(v.learned_success, v.random_success + 0.5)
+      << v.learned_success << " vs " << v.random_success;
+  auto file = h5::File::open_read_only(dir.file("learned.h5"));
+  EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), "bf16");
+  EXPECT_EQ(h5::read_string_attr(file, "cpu_isa"), "amx_bf16");
+  EXPECT_EQ(h5::read_string_attr(file, "onednn_version"), nn::onednn_version());
+}
+
+TEST(PpoBf16, SameSeedSameCurveWithOneOrTwoThreads) {
+  SKIP_WITHOUT_BF16();
+  test::ScratchDir dir;
+  for (const char* threads : {"1", "2"}) {
+    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
+                                         " --nn.precision bf16 --train.env_steps 8000 "
+                                         "--ppo.minibatch_shards 2 --episodes 5 --threads " +
+                                         threads + " --out t" + threads + ".h5",
+                                     dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  auto one = h5::File::open_read_only(dir.file("t1.h5"));
+  auto two = h5::File::open_read_only(dir.file("t2.h5"));
+  for (const char* field : {"episode_return_mean", "policy_loss", "value_loss", "kl", "entropy"}) {
+    const auto a = h5::read_column<double>(one, "train/curve", field);
+    const auto b = h5::read_column<double>(two, "train/curve", field);
+    ASSERT_EQ(a.size(), 4u);
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(std::memcmp(&a[k], &b[k], sizeof(double)), 0) << field << " row " << k;
+    }
+  }
+}
+
+// The weights are fp32 in both precisions, so a checkpoint is the same either way.
+TEST(PpoBf16, CheckpointOfOnePrecisionEvaluatesInTheOther) {
+  SKIP_WITHOUT_BF16();
+  test::ScratchDir dir;
+  for (const char* precision : {"bf16", "f32"}) {
+    const auto r =
+        test::run_uavmarl("train " + kTinyWorld + kTinyPpo + " --nn.precision " + precision +
+                              " --train.env_steps 4000 --episodes 5 --out " + precision + ".h5",
+                          dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  for (const auto& [trained, other] : {std::pair{"bf16", "f32"}, std::pair{"f32", "bf16"}}) {
+    const auto r = test::run_uavmarl(std::string("eval --checkpoint ") + trained + ".h5 " +
+                                         kTinyWorld + " --nn.precision " + other +
+                                         " --episodes 5 --seed 5 --quiet --out e.h5 --overwrite",
+                                     dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto file = h5::File::open_read_only(dir.file("e.h5"));
+    EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), other);
+    EXPECT_GT(test::eval_summary(dir.file("e.h5"), "episode_return_mean"), -1e9);
+  }
+}
+
+// Runs everywhere: on a CPU without AMX bf16 is refused and auto is f32; with AMX, auto is
+// bf16. The refusal itself is tested with injected CPU features in precision_test.cpp.
+TEST(PpoPrecision, AutoResolvesByTheCpuAndBf16NeedsAmx) {
+  test::ScratchDir dir;
+  const auto bf16 =
+      test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
+                            " --nn.precision bf16 --train.env_steps 2000 --episodes 2 --out b.h5",
+                        dir.path());
+  const auto automatic =
+      test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
+                            " --nn.precision auto --train.env_steps 2000 --episodes 2 --out a.h5",
+                        dir.path());
+  ASSERT_EQ(automatic.exit_code, 0) << automatic.output;
+  auto file = h5::File::open_read_only(dir.file("a.h5"));
+  EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), has_bf16() ? "bf16" : "f32");
+  if (has_bf16()) {
+    EXPECT_EQ(bf16.exit_code, 0) << bf16.output;
+  } else {
+    EXPECT_EQ(bf16.exit_code, 2) << bf16.output;
+    EXPECT_NE(bf16.output.find("amx_bf16"), std::string::npos) << bf16.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("b.h5")));
+  }
+}
+
+}  // namespace
+}  // namespace uavmarl
