@@ -3,6 +3,8 @@
 // (envs x fleet) x observation_size row-major batch, finished episodes reset in place.
 // Environment k's e-th episode is seeded derive_seed(seed, k, e), so results are the
 // same whatever the thread count or the order in which TBB runs the environments.
+// Optionally (a centralised critic, MAPPO) it also writes every agent's centralised input,
+// its own observation followed by the global state relative to it (global_state.h).
 #pragma once
 
 #include <cstdint>
@@ -35,6 +37,16 @@ class VecEnv {
   std::span<const float> observations() const { return observations_; }
   std::span<const float> final_observations() const { return final_observations_; }
   std::span<const float> rewards() const { return rewards_; }
+
+  // Centralised inputs, off until enabled: from then on reset(), step() and
+  // import_env_state() also write, per agent, [observation ; global state relative to it]
+  // (centralised_input_size() = observation_size() + global_state_size floats) into one
+  // row-major agents x centralised_input_size() batch, and a finished environment's last
+  // ones into final_centralised_inputs(). Empty while off.
+  void enable_centralised_inputs();
+  int centralised_input_size() const { return central_size_; }
+  std::span<const float> centralised_inputs() const { return central_; }
+  std::span<const float> final_centralised_inputs() const { return final_central_; }
   // Per environment, for the step just taken.
   std::span<const uint8_t> terminated() const { return terminated_; }
   std::span<const uint8_t> truncated() const { return truncated_; }
@@ -58,6 +70,8 @@ class VecEnv {
 
  private:
   void step_one(int k, std::span<const int8_t> actions);
+  // Environment k's agents' centralised inputs into OUT (from its observations OBS).
+  void write_centralised(int k, const float* obs, float* out) const;
 
   int fleet_size_ = 0;
   int obs_size_ = 0;
@@ -70,6 +84,9 @@ class VecEnv {
   std::vector<uint8_t> terminated_;
   std::vector<uint8_t> truncated_;
   std::vector<EpisodeMetrics> finished_;
+  int central_size_ = 0;  // 0: centralised inputs off
+  std::vector<float> central_;
+  std::vector<float> final_central_;
 };
 
 }  // namespace uavmarl
