@@ -2,6 +2,11 @@
 // vf_share_layers off): tanh hidden layers, hidden normc(1.0), logits normc(0.01), value
 // head normc(1.0), biases zero, in one parameter set so one Adam steps both. Tensors are
 // named actor/<layer>/weight ... and critic/<layer>/... in checkpoints.
+//
+// A centralised critic (MAPPO) reads more than the actor: the network's input is then
+// [observation ; global state] (critic_input_size rows), the actor reads its first
+// observation_size rows (a view, no copy) and the critic all of them. forward_logits() also
+// takes bare observations, so the trained actor acts without the global state.
 #pragma once
 
 #include <memory>
@@ -16,8 +21,9 @@ class ActorCritic final : public PolicyValueNet {
  public:
   // Weights drawn from Rng(init_seed), layer by layer from the input, actor first;
   // PRECISION of the products (nn/precision.h: the weights are fp32 either way).
+  // CRITIC_INPUT_SIZE: the critic's input rows, observation_size when 0.
   ActorCritic(int observation_size, const std::vector<int>& hidden, uint64_t init_seed,
-              nn::Precision precision = nn::Precision::kF32);
+              nn::Precision precision = nn::Precision::kF32, int critic_input_size = 0);
 
   nn::ParameterSet<float>& params() override { return *params_; }
   const nn::ParameterSet<float>& params() const override { return *params_; }
@@ -36,8 +42,9 @@ class ActorCritic final : public PolicyValueNet {
   // outlive it (as a Dense view must not outlive its set).
   std::unique_ptr<nn::ParameterSet<float>> owned_;
   nn::ParameterSet<float>* params_;
+  int obs_size_;           // the actor's input: the first rows of the network's input
   nn::Mlp<float> actor_;   // observation -> 5 logits
-  nn::Mlp<float> critic_;  // observation -> value
+  nn::Mlp<float> critic_;  // observation (or the centralised input) -> value
 };
 
 }  // namespace uavmarl

@@ -8,10 +8,11 @@
 
 namespace uavmarl {
 
-Rollout::Rollout(int agents, int fragment, int observation_size)
+Rollout::Rollout(int agents, int fragment, int observation_size, bool centralised)
     : agents_(agents),
       fragment_(fragment),
       obs_size_(observation_size),
+      centralised_(centralised),
       samples_(static_cast<int64_t>(agents) * fragment) {
   const auto n = static_cast<size_t>(samples_);
   obs_.resize(n * obs_size_);
@@ -28,10 +29,17 @@ Rollout::Rollout(int agents, int fragment, int observation_size)
   env_actions_.resize(agents_);
 }
 
-void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats) {
+void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats,
+                      const ValueNormalizer* value_norm) {
   const int fleet = envs.fleet_size();
+  // The network's inputs: buffers sized once by the VecEnv, rewritten by every step.
+  const float* inputs =
+      centralised_ ? envs.centralised_inputs().data() : envs.observations().data();
+  const float* final_inputs =
+      centralised_ ? envs.final_centralised_inputs().data() : envs.final_observations().data();
+  const auto value = [&](float raw) { return value_norm ? value_norm->denormalize(raw) : raw; };
   for (int t = 0; t < fragment_; ++t) {
-    const nn::ConstMatrixMap<float> obs(envs.observations().data(), obs_size_, agents_);
+    const nn::ConstMatrixMap<float> obs(inputs, obs_size_, agents_);
     const PolicyValue out = net.forward(obs);
     acting_.set_logits(out.logits);
     acting_.sample(rng, step_actions_);
@@ -42,8 +50,8 @@ void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStat
                   sizeof(float) * kActionCount);
       actions_[k] = step_actions_[a];
       logp_[k] = acting_.log_probs()(step_actions_[a], a);
-      values_[k] = out.values(0, a);
-      if (t > 0 && !episode_end_[k - 1]) next_values_[k - 1] = out.values(0, a);
+      values_[k] = value(out.values(0, a));
+      if (t > 0 && !episode_end_[k - 1]) next_values_[k - 1] = values_[k];
       env_actions_[a] = static_cast<int8_t>(step_actions_[a]);
     }
     envs.step(env_actions_);
@@ -52,10 +60,11 @@ void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStat
       if (ended) stats.episodes.push_back(envs.finished_metrics(e));
       if (envs.truncated()[e]) {  // time-out: bootstrap from the final observation
         const nn::ConstMatrixMap<float> final_obs(
-            envs.final_observations().data() + static_cast<size_t>(e) * fleet * obs_size_,
-            obs_size_, fleet);
+            final_inputs + static_cast<size_t>(e) * fleet * obs_size_, obs_size_, fleet);
         const auto final_values = net.forward_values(final_obs);
-        for (int i = 0; i < fleet; ++i) next_values_[index(e * fleet + i, t)] = final_values(0, i);
+        for (int i = 0; i < fleet; ++i) {
+          next_values_[index(e * fleet + i, t)] = value(final_values(0, i));
+        }
       }
       for (int i = 0; i < fleet; ++i) {
         const size_t k = index(e * fleet + i, t);
@@ -66,11 +75,11 @@ void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStat
     }
   }
   // The fragment's last step, cut mid-episode: bootstrap from the current observation.
-  const nn::ConstMatrixMap<float> obs(envs.observations().data(), obs_size_, agents_);
+  const nn::ConstMatrixMap<float> obs(inputs, obs_size_, agents_);
   const auto values = net.forward_values(obs);
   for (int a = 0; a < agents_; ++a) {
     const size_t k = index(a, fragment_ - 1);
-    if (!episode_end_[k]) next_values_[k] = values(0, a);
+    if (!episode_end_[k]) next_values_[k] = value(values(0, a));
   }
   stats.env_steps += static_cast<int64_t>(fragment_) * envs.num_envs();
   stats.agent_steps += samples_;

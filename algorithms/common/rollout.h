@@ -7,6 +7,12 @@
 // Samples are agent-major, (agent a, step t) at a * fragment + t, so each agent's steps are
 // contiguous for GAE and the observations form one observation_size x samples column-major
 // matrix a network can read without a copy. Every buffer is sized once, in the constructor.
+//
+// With a centralised critic (MAPPO) the network's input, and so what the rollout stores as
+// a sample's "observation", is the VecEnv's centralised input, [observation ; global
+// state] (vec_env.h), of observation_size() = VecEnv::centralised_input_size() rows; the
+// actor reads its first rows. A value normaliser, when given, de-normalises every critic
+// output before it is stored or bootstraps, so values(), GAE and the targets are returns.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +20,7 @@
 #include <vector>
 
 #include "algorithms/common/policy_value_net.h"
+#include "algorithms/common/value_normalizer.h"
 #include "core/algorithm.h"
 #include "core/env/vec_env.h"
 #include "core/nn/categorical.h"
@@ -22,11 +29,15 @@ namespace uavmarl {
 
 class Rollout {
  public:
-  Rollout(int agents, int fragment, int observation_size);
+  // CENTRALISED: the network reads the VecEnv's centralised inputs (which must be enabled,
+  // of OBSERVATION_SIZE floats) instead of its observations.
+  Rollout(int agents, int fragment, int observation_size, bool centralised = false);
 
   // Steps ENVS FRAGMENT times with NET's policy, drawing every agent's action from RNG in
   // agent order at each step; adds the finished episodes and the steps taken to STATS.
-  void collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats);
+  // VALUE_NORM, when not null, de-normalises the critic's outputs.
+  void collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats,
+               const ValueNormalizer* value_norm = nullptr);
   // advantages() and value_targets() from the rewards and values (compute_gae).
   void compute_gae(double gamma, double lambda);
   // (A - mean) / max(1e-4, std) over the batch (PPO).
@@ -62,6 +73,7 @@ class Rollout {
   int agents_;
   int fragment_;
   int obs_size_;
+  bool centralised_;
   int64_t samples_;
   std::vector<float> obs_;
   std::vector<int> actions_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 
 #include <tbb/parallel_for.h>
 
@@ -9,6 +10,7 @@
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/shared_trunk_net.h"
 #include "algorithms/ppo/ppo_loss.h"
+#include "core/env/global_state.h"
 #include "core/env/vec_env_state.h"
 #include "core/error.h"
 #include "core/io/array.h"
@@ -27,6 +29,12 @@ namespace {
 constexpr uint64_t kInitStream = 1, kSampleStream = 2, kEnvStream = 3;
 constexpr uint64_t kPolicyStream = 0x70706f;  // "ppo": the evaluation policy's own stream
 
+// The network's input rows: the observation, or [observation ; global state].
+int input_size(const EnvConfig& env, const PpoVariant& variant) {
+  const int obs_size = Env::observation_size(env);
+  return variant.centralised_critic ? obs_size + global_state_size(env) : obs_size;
+}
+
 std::unique_ptr<PolicyValueNet> make_net(const TrainContext& context, const PpoConfig& config,
                                          const PpoVariant& variant) {
   const int obs_size = Env::observation_size(context.env);
@@ -35,7 +43,8 @@ std::unique_ptr<PolicyValueNet> make_net(const TrainContext& context, const PpoC
     return std::make_unique<SharedTrunkActorCritic>(obs_size, config.hidden, seed);
   }
   return std::make_unique<ActorCritic>(obs_size, config.hidden, seed,
-                                       nn::precision_from(context.config));
+                                       nn::precision_from(context.config),
+                                       input_size(context.env, variant));
 }
 
 }  // namespace
@@ -48,10 +57,13 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
       adam_(net_->params()),
       envs_(context.env, context.scenario, train_.envs(), derive_seed(context.seed, kEnvStream)),
       rollout_(envs_.agents(), ppo_fragment_length(config_, train_, context.env.fleet_size),
-               envs_.observation_size()),
+               input_size(context.env, variant), variant.centralised_critic),
       kl_coeff_(config_.kl_coeff),
-      obs_size_(envs_.observation_size()) {
+      obs_size_(rollout_.observation_size()) {
   check_shaping_gamma(context.env, config_.gamma, variant.section + ".gamma");
+  if (variant.shared_trunk && variant.centralised_critic) {
+    throw std::logic_error("Ppo: a shared trunk cannot have a centralised critic");
+  }
   const int64_t samples = rollout_.samples();
   if (samples < config_.minibatch_size) {
     throw UsageError(variant.section + ".minibatch_size = " +
@@ -79,6 +91,11 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
     parts_.emplace_back(net_.get(), std::move(replica), obs_size_, part_capacity);
   }
   part_sums_.resize(parts_.size());
+  if (variant.centralised_critic) envs_.enable_centralised_inputs();
+  if (variant.vf_normalize) {
+    value_norm_.emplace();
+    normalized_targets_.resize(static_cast<size_t>(samples));
+  }
   envs_.reset();
 }
 
@@ -91,11 +108,15 @@ std::vector<std::string> Ppo::scalar_names() const {
 
 IterationStats Ppo::train_iteration() {
   IterationStats stats;
-  rollout_.collect(envs_, *net_, rng_, stats);
+  rollout_.collect(envs_, *net_, rng_, stats, value_norm_ ? &*value_norm_ : nullptr);
   rollout_.compute_gae(config_.gamma, config_.lambda);
   const BatchStats batch =
       batch_stats(rollout_.values(), rollout_.value_targets(), rollout_.advantages());
   rollout_.standardize_advantages();
+  if (value_norm_) {  // this batch's targets join the moments before the critic learns them
+    value_norm_->update(rollout_.value_targets());
+    value_norm_->normalize(rollout_.value_targets(), normalized_targets_);
+  }
   learn(stats, batch);
   return stats;
 }
@@ -141,7 +162,9 @@ void Ppo::learn_minibatch(std::span<const int> indices, LearnTotals& totals) {
     const size_t base = indices.size() / parts, extra = indices.size() % parts;
     const size_t first = p * base + std::min(p, extra);
     part_sums_[p] = parts_[p].accumulate_gradient(
-        rollout_, indices.subspan(first, base + (p < extra ? 1 : 0)), inv_m, config_, kl_coeff_);
+        rollout_,
+        value_norm_ ? std::span<const float>(normalized_targets_) : rollout_.value_targets(),
+        indices.subspan(first, base + (p < extra ? 1 : 0)), inv_m, config_, kl_coeff_);
   });
   nn::ParameterSet<float>& params = net_->params();
   for (size_t p = 1; p < parts; ++p) {  // in a fixed order, so the sum has fixed bits
@@ -169,6 +192,12 @@ void Ppo::save(h5::Location group) const {
   nn::save_adam_state(h5::require_group(group, "adam"), adam_);
   save_rng(group, "rng_state", rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
+  if (value_norm_) {
+    const ValueNormalizer::State norm = value_norm_->state();
+    h5::write_double_attr(group, "value_norm_count", norm.count);
+    h5::write_double_attr(group, "value_norm_mean", norm.mean);
+    h5::write_double_attr(group, "value_norm_m2", norm.m2);
+  }
 }
 
 void Ppo::load(h5::Location group) {
@@ -178,6 +207,11 @@ void Ppo::load(h5::Location group) {
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
   load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
+  if (value_norm_) {
+    value_norm_->set_state({h5::read_double_attr(group, "value_norm_count"),
+                            h5::read_double_attr(group, "value_norm_mean"),
+                            h5::read_double_attr(group, "value_norm_m2")});
+  }
 }
 
 void Ppo::save_sampler(h5::Location group) const {

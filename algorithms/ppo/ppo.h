@@ -10,17 +10,22 @@
 //   ppo-large  one trunk shared by actor and critic with a logits and a value head
 //              (RLlib's vf_share_layers: the trunk gets both heads' gradients, the value
 //              loss weighted by vf_loss_coeff), keys ppo_large.*, hidden 512,512,256.
+//   mappo      separate actor and critic MLPs, the critic centralised (algorithms/mappo/
+//              mappo.h): it reads [observation ; global state], the actor the observation
+//              alone; value targets optionally normalised (value_normalizer.h), keys mappo.*.
 // ppo-large has its own section rather than reusing ppo.* so that a key means one thing
 // in a stored configuration; its keys have ppo's defaults but for the hidden sizes.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "algorithms/common/batch_stats.h"
 #include "algorithms/common/policy_value_net.h"
 #include "algorithms/common/rollout.h"
+#include "algorithms/common/value_normalizer.h"
 #include "algorithms/ppo/ppo_config.h"
 #include "algorithms/ppo/ppo_minibatch.h"
 #include "core/algorithm.h"
@@ -34,6 +39,8 @@ namespace uavmarl {
 struct PpoVariant {
   std::string section = "ppo";  // of its keys
   bool shared_trunk = false;
+  bool centralised_critic = false;  // the critic reads [observation ; global state] (mappo)
+  bool vf_normalize = false;        // the critic learns normalised value targets (mappo)
 };
 
 class Ppo final : public Algorithm {
@@ -72,6 +79,11 @@ class Ppo final : public Algorithm {
   std::vector<int> order_;  // the samples, reshuffled each epoch
   std::vector<PpoMinibatchPart> parts_;
   std::vector<PpoMinibatchPart::Sums> part_sums_;
+
+  // vf_normalize: the running moments of the value targets, and this batch's targets
+  // normalised by them (what the critic regresses on).
+  std::optional<ValueNormalizer> value_norm_;
+  std::vector<float> normalized_targets_;
 };
 
 void register_ppo(class Registry& registry);

@@ -21,11 +21,9 @@ PpoMinibatchPart::PpoMinibatchPart(PolicyValueNet* net, std::unique_ptr<PolicyVa
   coeff_.resize(capacity);
 }
 
-PpoMinibatchPart::Sums PpoMinibatchPart::accumulate_gradient(const Rollout& rollout,
-                                                             std::span<const int> indices,
-                                                             double inv_minibatch,
-                                                             const PpoConfig& config,
-                                                             double kl_coeff) {
+PpoMinibatchPart::Sums PpoMinibatchPart::accumulate_gradient(
+    const Rollout& rollout, std::span<const float> value_targets, std::span<const int> indices,
+    double inv_minibatch, const PpoConfig& config, double kl_coeff) {
   const int n = static_cast<int>(indices.size());
   // Views of the first n columns: the buffers keep their capacity, nothing allocates.
   auto obs = obs_.leftCols(n);
@@ -74,9 +72,8 @@ PpoMinibatchPart::Sums PpoMinibatchPart::accumulate_gradient(const Rollout& roll
     new_dist_.add_entropy_grad(coeff, logits_grad);
   }
   for (int j = 0; j < n; ++j) {
-    const ValueTerm term =
-        ppo_value_error(out.values(0, j), rollout.value_targets()[static_cast<size_t>(indices[j])],
-                        config.vf_clip_param);
+    const ValueTerm term = ppo_value_error(
+        out.values(0, j), value_targets[static_cast<size_t>(indices[j])], config.vf_clip_param);
     sums.value_loss += term.loss * inv_minibatch;
     value_grad(0, j) = static_cast<float>(config.vf_loss_coeff * term.dloss_dvalue * inv_minibatch);
   }

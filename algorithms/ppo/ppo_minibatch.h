@@ -30,9 +30,11 @@ class PpoMinibatchPart {
   };
 
   // Adds dL/dparameters over INDICES (samples of ROLLOUT) into net()'s gradients, which
-  // the caller zeroes; INV_MINIBATCH is 1 / the whole minibatch's size.
-  Sums accumulate_gradient(const Rollout& rollout, std::span<const int> indices,
-                           double inv_minibatch, const PpoConfig& config, double kl_coeff);
+  // the caller zeroes; INV_MINIBATCH is 1 / the whole minibatch's size. VALUE_TARGETS, one
+  // per sample, are what the critic regresses on: the rollout's, or normalised ones.
+  Sums accumulate_gradient(const Rollout& rollout, std::span<const float> value_targets,
+                           std::span<const int> indices, double inv_minibatch,
+                           const PpoConfig& config, double kl_coeff);
 
   PolicyValueNet& net() { return *net_; }
 
