@@ -1,0 +1,36 @@
+#include "algorithms/mappo/mappo.h"
+
+#include <memory>
+
+#include "algorithms/ppo/ppo.h"
+#include "algorithms/ppo/ppo_config.h"
+#include "core/registry.h"
+
+namespace uavmarl {
+
+void declare_mappo_keys(config::Schema& schema) {
+  declare_ppo_keys(schema, "mappo", PpoConfig{},
+                   "Hidden layer sizes of actor and critic, comma-separated (the critic's "
+                   "input is the observation and the global state)");
+  schema.add(config::bool_key("mappo.vf_normalize", true,
+                              "Train the critic on value targets standardised by their running "
+                              "mean and variance, de-normalised for GAE (MAPPO's ValueNorm, "
+                              "PopArt-free)"));
+}
+
+void register_mappo(Registry& registry) {
+  registry.add_algorithm(
+      {"mappo",
+       "MAPPO: PPO with a centralised critic on observation + global state (not in the paper)",
+       declare_mappo_keys,
+       [](const TrainContext& c) {
+         PpoVariant variant;
+         variant.section = "mappo";
+         variant.centralised_critic = true;
+         variant.vf_normalize = c.config.get_bool("mappo.vf_normalize");
+         return std::make_unique<Ppo>(c, variant);
+       },
+       {}});
+}
+
+}  // namespace uavmarl
