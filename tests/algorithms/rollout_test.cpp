@@ -1,12 +1,15 @@
 // The synchronous samplers' rollout (algorithms/common/rollout.h): agent-major samples,
 // the next state's value as each step's bootstrap within an episode, the critic's value of
 // the final observation where an episode times out (not 0: truncation bootstraps), the
-// current observation's value at the fragment's cut, and the steps counted.
+// current observation's value at the fragment's cut, and the steps counted. With a
+// centralised critic it stores the VecEnv's centralised inputs, and a value normaliser
+// de-normalises every value and bootstrap.
 #include "algorithms/common/rollout.h"
 
 #include <gtest/gtest.h>
 
 #include "algorithms/common/actor_critic.h"
+#include "algorithms/common/value_normalizer.h"
 
 namespace uavmarl {
 namespace {
@@ -72,6 +75,37 @@ TEST(Rollout, ObservationsFormOneColumnPerSample) {
       EXPECT_EQ(obs(i, static_cast<nn::Index>(rollout.index(a, 0))),
                 first[static_cast<size_t>(a) * envs.observation_size() + i]);
     }
+  }
+}
+
+TEST(Rollout, CentralisedInputsAndDenormalisedValues) {
+  const EnvConfig c = short_episodes();
+  ValueNormalizer norm;
+  norm.update(std::vector<float>{-40.0f, 10.0f, 90.0f});  // mean 20, std ~53
+  VecEnv envs_a(c, Scenario::load(c), kEnvs, 9), envs_b(c, Scenario::load(c), kEnvs, 9);
+  for (VecEnv* envs : {&envs_a, &envs_b}) {
+    envs->enable_centralised_inputs();
+    envs->reset();
+  }
+  const int size = envs_a.centralised_input_size();
+  const std::vector<float> first(envs_a.centralised_inputs().begin(),
+                                 envs_a.centralised_inputs().end());
+  ActorCritic net(envs_a.observation_size(), {8}, 3, nn::Precision::kF32, size);
+  Rollout plain(envs_a.agents(), kFragment, size, true);
+  Rollout normalised(envs_b.agents(), kFragment, size, true);
+  Rng rng_a(6), rng_b(6);
+  IterationStats stats;
+  plain.collect(envs_a, net, rng_a, stats);
+  normalised.collect(envs_b, net, rng_b, stats, &norm);
+  for (int a = 0; a < envs_a.agents(); ++a) {  // step 0: the reset's centralised input
+    const auto column = plain.observation(plain.index(a, 0));
+    for (int i = 0; i < size; ++i) EXPECT_EQ(column[i], first[static_cast<size_t>(a) * size + i]);
+  }
+  for (size_t k = 0; k < static_cast<size_t>(plain.samples()); ++k) {
+    ASSERT_EQ(normalised.actions()[k], plain.actions()[k]);  // the same play
+    EXPECT_EQ(normalised.values()[k], norm.denormalize(plain.values()[k]));
+    EXPECT_EQ(normalised.next_values()[k],
+              norm.denormalize(plain.next_values()[k]));  // time-outs only: no zeros
   }
 }
 
