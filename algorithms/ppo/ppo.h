@@ -74,7 +74,7 @@ class Ppo final : public Algorithm {
   VecEnv envs_;
   Rollout rollout_;
   double kl_coeff_;
-  int obs_size_ = 0;
+  int obs_size_ = 0;  // the network's input rows: the observation, or the centralised input
 
   std::vector<int> order_;  // the samples, reshuffled each epoch
   std::vector<PpoMinibatchPart> parts_;

@@ -34,7 +34,7 @@ void VecEnv::reset() {
     const size_t offset = static_cast<size_t>(k) * fleet_size_ * obs_size_;
     envs_[k].write_observations(
         {observations_.data() + offset, static_cast<size_t>(fleet_size_) * obs_size_});
-    if (central_size_ > 0) write_centralised(k, observations_.data() + offset, central_.data());
+    if (central_size_ > 0) write_centralised(k, false);
   }
 }
 
@@ -44,16 +44,16 @@ void VecEnv::enable_centralised_inputs() {
   const size_t agents = static_cast<size_t>(num_envs()) * fleet_size_;
   central_.assign(agents * central_size_, 0.0f);
   final_central_.assign(agents * central_size_, 0.0f);
-  for (int k = 0; k < num_envs(); ++k) {
-    const size_t agent0 = static_cast<size_t>(k) * fleet_size_;
-    write_centralised(k, observations_.data() + agent0 * obs_size_, central_.data());
-  }
+  for (int k = 0; k < num_envs(); ++k) write_centralised(k, false);
 }
 
-void VecEnv::write_centralised(int k, const float* obs, float* out) const {
+void VecEnv::write_centralised(int k, bool final_state) {
   const size_t agent0 = static_cast<size_t>(k) * fleet_size_;
+  const float* obs =
+      (final_state ? final_observations_ : observations_).data() + agent0 * obs_size_;
+  float* out = (final_state ? final_central_ : central_).data() + agent0 * central_size_;
   for (int i = 0; i < fleet_size_; ++i) {
-    float* row = out + (agent0 + i) * central_size_;
+    float* row = out + static_cast<size_t>(i) * central_size_;
     std::memcpy(row, obs + static_cast<size_t>(i) * obs_size_, sizeof(float) * obs_size_);
     write_global_state(envs_[k], i, row + obs_size_);
   }
@@ -78,16 +78,15 @@ void VecEnv::step_one(int k, std::span<const int8_t> actions) {
   std::span<float> obs{observations_.data() + agent0 * obs_size_, block};
   if (!result.done()) {
     env.write_observations(obs);
-    if (central_size_ > 0) write_centralised(k, obs.data(), central_.data());
+    if (central_size_ > 0) write_centralised(k, false);
     return;
   }
-  float* final_obs = final_observations_.data() + agent0 * obs_size_;
-  env.write_observations({final_obs, block});
-  if (central_size_ > 0) write_centralised(k, final_obs, final_central_.data());
+  env.write_observations({final_observations_.data() + agent0 * obs_size_, block});
+  if (central_size_ > 0) write_centralised(k, true);  // before the reset: the final state
   finished_[k] = env.metrics();
   env.reset(episode_seed(k, episodes_started_[k]++));
   env.write_observations(obs);
-  if (central_size_ > 0) write_centralised(k, obs.data(), central_.data());
+  if (central_size_ > 0) write_centralised(k, false);
 }
 
 void VecEnv::check_env_state(int k, const EnvState& state) const {
@@ -111,7 +110,7 @@ void VecEnv::import_env_state(int k, const EnvState& state, uint64_t episodes_st
   std::fill_n(final_observations_.begin() + static_cast<std::ptrdiff_t>(agent0 * obs_size_), block,
               0.0f);
   if (central_size_ > 0) {
-    write_centralised(k, observations_.data() + agent0 * obs_size_, central_.data());
+    write_centralised(k, false);
     std::fill_n(final_central_.begin() + static_cast<std::ptrdiff_t>(agent0 * central_size_),
                 static_cast<size_t>(fleet_size_) * central_size_, 0.0f);
   }

@@ -70,8 +70,9 @@ class VecEnv {
 
  private:
   void step_one(int k, std::span<const int8_t> actions);
-  // Environment k's agents' centralised inputs into OUT (from its observations OBS).
-  void write_centralised(int k, const float* obs, float* out) const;
+  // Environment k's agents' centralised inputs from its current state and observations,
+  // or (FINAL_STATE) into final_centralised_inputs() from its final observations.
+  void write_centralised(int k, bool final_state);
 
   int fleet_size_ = 0;
   int obs_size_ = 0;
