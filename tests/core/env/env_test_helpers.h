@@ -67,9 +67,11 @@ inline constexpr Cell kClinic0{5, 10};   // 5 cells north of depot 0, supplied b
 inline constexpr Cell kClinic1{24, 19};  // 5 cells south of depot 1, supplied by it
 inline constexpr Cell kOpen{12, 12};     // a cell with no facility, far from both depots
 
-// A config with no randomness in the world: no arrivals, no consumption (so no restocks).
+// A config with no randomness in the world: no arrivals, no consumption (so no restocks),
+// and the paper's reward table, whose rows the reward tests check one by one.
 inline EnvConfig quiet_config(int fleet = 1) {
   EnvConfig config;
+  config.reward.shaping = Shaping::kTable;
   config.fleet_size = fleet;
   config.arrival_rate = 0.0;
   config.consumption = 0.0;
