@@ -1,5 +1,5 @@
 // `uavmarl COMMAND ...`: finds the command and turns every failure into one message and
-// an exit code (cli.md: 0 done, 1 failed, 2 bad usage or input, 130 interrupted).
+// an exit code (cli/README.md: 0 done, 1 failed, 2 bad usage or input, 130 interrupted).
 #include <cstdio>
 #include <exception>
 #include <string>

@@ -1,4 +1,4 @@
-// The interface every learning algorithm implements (algorithms.md). One shared policy
+// The interface every learning algorithm implements (algorithms/README.md). One shared policy
 // for every UAV: the algorithm samples the environments, learns, and can hand out a
 // Policy that acts with its current weights. A run is a pure function of the
 // configuration and seed, whatever the thread count.

@@ -1,4 +1,4 @@
-// A2C (algorithms.md, "A2C"), synchronous, as RLlib runs it: every logical environment
+// A2C (algorithms/README.md, "A2C"), synchronous, as RLlib runs it: every logical environment
 // samples a fragment of rollout_fragment_length steps with the current policy (shared
 // rollout code with PPO: GAE, bootstrapping on truncation only), then ONE gradient step on
 // the whole batch of all workers' fragments: the A3C loss (a2c_loss.h), global-norm

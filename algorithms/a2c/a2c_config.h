@@ -1,4 +1,4 @@
-// A2C's keys (algorithms.md, "A2C"): RLlib's A2C/A3C defaults.
+// A2C's keys (algorithms/README.md, "A2C"): RLlib's A2C/A3C defaults.
 //
 // Parameters (a2c.*):
 //   lr 1e-4, gamma 0.99, lambda 1.0 (GAE), rollout_fragment_length 20 steps per

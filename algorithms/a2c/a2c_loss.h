@@ -1,4 +1,4 @@
-// A2C's loss over one batch (algorithms.md, "A2C"), as RLlib's A3C torch policy:
+// A2C's loss over one batch (algorithms/README.md, "A2C"), as RLlib's A3C torch policy:
 //   pi_err    = -sum_j logp_j A_j
 //   value_err = 0.5 sum_j (V_j - V_target_j)^2
 //   entropy   = sum_j H_j

@@ -1,4 +1,4 @@
-// APPO (algorithms.md, "APPO"): IMPALA's actors, queue, learner and V-trace, with RLlib's
+// APPO (algorithms/README.md, "APPO"): IMPALA's actors, queue, learner and V-trace, with RLlib's
 // APPO loss (appo_loss.h): V-trace takes a target copy of the policy as its target policy,
 // the policy term is PPO's clipped surrogate with clip_param on
 // is_ratio x pi / mu, is_ratio = clamp(mu / pi_target, 0, 2), and an optional

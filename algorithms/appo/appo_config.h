@@ -1,4 +1,4 @@
-// APPO's own keys (algorithms.md, "APPO"), beside the IMPALA keys it shares under appo.*
+// APPO's own keys (algorithms/README.md, "APPO"), beside the IMPALA keys it shares under appo.*
 // (declare_impala_keys): RLlib's APPOConfig defaults. RLlib's lambda_ (1.0) only applies
 // with vtrace = False, which is not offered, so it has no key.
 #pragma once

@@ -1,4 +1,4 @@
-// APPO's policy term (algorithms.md, "APPO"), read from RLlib's APPOTorchPolicy.loss
+// APPO's policy term (algorithms/README.md, "APPO"), read from RLlib's APPOTorchPolicy.loss
 // (rllib/algorithms/appo/appo_torch_policy.py, vtrace = True):
 //   is_ratio   = clamp(exp(log mu - log pi_target), 0, 2)     mu: the sampling policy
 //   ratio      = is_ratio exp(log pi - log mu)                  pi: the learner's policy

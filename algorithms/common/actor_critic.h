@@ -1,4 +1,4 @@
-// Separate actor and critic MLPs (algorithms.md, "Shared"; RLlib's torch FC net with
+// Separate actor and critic MLPs (algorithms/README.md, "Shared"; RLlib's torch FC net with
 // vf_share_layers off): tanh hidden layers, hidden normc(1.0), logits normc(0.01), value
 // head normc(1.0), biases zero, in one parameter set so one Adam steps both. Tensors are
 // named actor/<layer>/weight ... and critic/<layer>/... in checkpoints.

@@ -19,7 +19,7 @@ void compute_gae(std::span<const float> rewards, std::span<const float> values,
                  double gamma, double lambda, std::span<float> advantages,
                  std::span<float> value_targets);
 
-// PPO's per-batch advantage standardisation (algorithms.md): (A - mean) / max(1e-4, std).
+// PPO's per-batch advantage standardisation (algorithms/README.md): (A - mean) / max(1e-4, std).
 void standardize_advantages(std::span<float> advantages);
 
 }  // namespace uavmarl

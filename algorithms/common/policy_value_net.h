@@ -1,6 +1,6 @@
 // The network of an actor-critic algorithm, whatever its shape: observations in, the 5
 // action logits and the state value out, and the loss gradients with respect to both
-// back (algorithms.md, "Shared"). PPO, PPO-large and A2C train over this interface, so
+// back (algorithms/README.md, "Shared"). PPO, PPO-large and A2C train over this interface, so
 // separate actor and critic MLPs (actor_critic.h) and a shared trunk with two heads
 // (shared_trunk_net.h) plug into the same sampling and learning code. Every
 // implementation keeps its buffers between calls (no allocation once a batch size has

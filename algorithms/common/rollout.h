@@ -1,4 +1,4 @@
-// The synchronous samplers' rollout (PPO, A2C; algorithms.md "Shared"): FRAGMENT steps of
+// The synchronous samplers' rollout (PPO, A2C; algorithms/README.md "Shared"): FRAGMENT steps of
 // every agent of a VecEnv with the current policy, one shared by all UAVs, then GAE per
 // agent. The critic's value of the state after each step gives the bootstrap: of the final
 // observation where the episode was truncated (time-out), 0 where it terminated, of the

@@ -1,10 +1,10 @@
 // An actor-critic whose actor and critic share their hidden layers (RLlib's torch FC net
-// with vf_share_layers, algorithms.md "ppo-large"): a trunk of tanh dense layers, then two
+// with vf_share_layers, algorithms/README.md "ppo-large"): a trunk of tanh dense layers, then two
 // linear heads on its last hidden layer, 5 logits and 1 value. The trunk receives the sum
 // of both heads' gradients, so the value loss shapes the features the policy sees, with
 // the weight the algorithm gives it (vf_loss_coeff, already in the value gradient).
 // Init as the separate nets: hidden layers normc(1.0), logits head normc(0.01), value
-// head normc(1.0) (algorithms.md), biases zero, drawn trunk first, then logits, then value.
+// head normc(1.0) (algorithms/README.md), biases zero, drawn trunk first, then logits, then value.
 // Tensors: trunk/<layer>/weight ..., logits/weight, logits/bias, value/weight, value/bias.
 #pragma once
 

@@ -1,4 +1,4 @@
-// V-trace (Espeholt et al. 2018), as algorithms.md gives it for IMPALA and APPO, with
+// V-trace (Espeholt et al. 2018), as algorithms/README.md gives it for IMPALA and APPO, with
 // rho_bar = pg_rho_bar = c_bar = 1 and no lambda. For one agent's fragment in time order:
 //   rho_t = exp(logpi_t - logmu_t);  rho_bar_t = c_t = min(rho_t, 1)
 //   g_t = gamma * (1 - terminated_t)

@@ -1,4 +1,4 @@
-// The keys IMPALA and APPO share (algorithms.md, "IMPALA"), declared once under each
+// The keys IMPALA and APPO share (algorithms/README.md, "IMPALA"), declared once under each
 // algorithm's prefix (impala.*, appo.*) with RLlib's IMPALAConfig / APPOConfig defaults,
 // which agree on all of them.
 #pragma once

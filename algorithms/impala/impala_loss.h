@@ -1,4 +1,4 @@
-// IMPALA's per-sample loss terms (algorithms.md, "IMPALA"), apart from the networks so
+// IMPALA's per-sample loss terms (algorithms/README.md, "IMPALA"), apart from the networks so
 // they can be checked against values worked out by hand. With pg_adv and vs from V-trace
 // (constants: no gradient flows through them):
 //   policy:  -logpi(a|s) pg_adv                 (mean over the batch: pi_loss)

@@ -1,4 +1,4 @@
-// PPO (algorithms.md, "PPO"), synchronous, as RLlib runs it: sample a fragment from every
+// PPO (algorithms/README.md, "PPO"), synchronous, as RLlib runs it: sample a fragment from every
 // logical environment with the current policy (one shared by all UAVs; rollout.h: GAE with
 // bootstrapping on truncation only), advantages standardised per batch, then num_epochs
 // passes of floor(samples / minibatch) shuffled minibatches over the clipped surrogate,

@@ -1,4 +1,4 @@
-// PPO's per-sample loss terms (algorithms.md, "PPO"), apart from the networks so they can
+// PPO's per-sample loss terms (algorithms/README.md, "PPO"), apart from the networks so they can
 // be checked against values worked out by hand:
 //   surrogate:  -min(A r, A clip(r, 1 - eps, 1 + eps)),  r = exp(logp - logp_old)
 //   value:      vf_coeff * clamp((V - V_target)^2, 0, vf_clip)   (vf_clip = 0: no clamp)

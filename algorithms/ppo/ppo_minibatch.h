@@ -1,4 +1,4 @@
-// One part of a PPO minibatch (algorithms.md, "PPO"): the gradient of the loss over some of
+// One part of a PPO minibatch (algorithms/README.md, "PPO"): the gradient of the loss over some of
 // the minibatch's samples, each weighted 1 / minibatch size, added into the gradients of a
 // network of its own. The learner splits every minibatch into ppo.minibatch_shards parts
 // (logical, like train.workers: a result depends on their number, not on --threads), runs

@@ -1,4 +1,4 @@
-// ppo-lstm (algorithms.md, "PPO", variant `ppo-lstm`): PPO as ppo.h runs it (GAE with
+// ppo-lstm (algorithms/README.md, "PPO", variant `ppo-lstm`): PPO as ppo.h runs it (GAE with
 // bootstrapping on truncation only, advantages standardised per batch, num_epochs passes,
 // KL coefficient adapted after each iteration) over a recurrent policy
 // (lstm_actor_critic.h). What the recurrence changes:

@@ -1,4 +1,4 @@
-// ppo-lstm's keys (algorithms.md, "PPO", variant `ppo-lstm`). RLlib runs an LSTM policy as
+// ppo-lstm's keys (algorithms/README.md, "PPO", variant `ppo-lstm`). RLlib runs an LSTM policy as
 // the same PPOConfig with model.use_lstm set, so every PPO key (`ppo.*`, declared by
 // ppo_config.h) keeps its meaning here, `ppo.hidden` included: it is the dense trunk
 // (RLlib's fcnet_hiddens, which the LSTM wrapper keeps in front of the LSTM). Two keys

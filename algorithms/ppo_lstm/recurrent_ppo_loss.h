@@ -1,4 +1,4 @@
-// PPO's loss on a minibatch of recurrent chunks (algorithms.md, "PPO" and `ppo-lstm`):
+// PPO's loss on a minibatch of recurrent chunks (algorithms/README.md, "PPO" and `ppo-lstm`):
 // the same per-step terms as ppo (ppo_loss.h: clipped surrogate, clamped squared value
 // error) plus the KL(old || new) penalty and the entropy bonus,
 //   L = mean(surrogate) + vf_coeff mean(value error) - ent_coeff mean(H) + kl_coeff mean(KL)

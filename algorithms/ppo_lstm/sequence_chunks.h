@@ -1,4 +1,4 @@
-// How ppo-lstm cuts a rollout into training sequences (algorithms.md, `ppo-lstm`; RLlib's
+// How ppo-lstm cuts a rollout into training sequences (algorithms/README.md, `ppo-lstm`; RLlib's
 // chop_into_sequences): each agent's (environment x UAV) steps, in time order, are cut
 // into chunks of at most max_seq_len steps, and a chunk also ends where the agent's
 // episode ends, so no chunk spans two episodes. A fragment starts a fresh chunk for every

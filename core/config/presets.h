@@ -1,7 +1,7 @@
 // Named configurations compiled into the binary (`--preset NAME`), so a published parameter
 // set is one word to use and never depends on the source tree being present at run time.
 // `paper-table`: the values of the paper's parameter table where they differ from the
-// defaults, which follow its experimental section (environment.md).
+// defaults, which follow its experimental section (core/env/RULES.md).
 #pragma once
 
 #include <string_view>

@@ -40,7 +40,7 @@ RunSettings run_settings_from(const Config& config);
 EvalSettings eval_settings_from(const Config& config);
 
 // run.out if set, else results/<experiment>/<algorithm>-n<fleet>-l<arrival>-s<seed>.h5
-// (results.md), e.g. "results/default/ppo-n8-l0.2-s0.h5". Reads fleet.size and
+// (results/README.md), e.g. "results/default/ppo-n8-l0.2-s0.h5". Reads fleet.size and
 // tasks.arrival_rate, so the config must hold the environment keys too.
 std::string output_path(const Config& config, std::string_view algorithm);
 

@@ -1,5 +1,5 @@
 // The command line as one string a user can paste back into a POSIX shell, for the
-// `command_line` attribute of result files (results.md): rerunning a result is a copy.
+// `command_line` attribute of result files (results/README.md): rerunning a result is a copy.
 #pragma once
 
 #include <string>

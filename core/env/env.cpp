@@ -1,4 +1,4 @@
-// Construction, reset, the step sequence and the end of an episode (environment.md
+// Construction, reset, the step sequence and the end of an episode (core/env/RULES.md
 // sections 2, 4 and 6). The phases themselves live in env_moves.cpp, env_service.cpp,
 // env_tasks.cpp and env_comm.cpp; the observation in observation.cpp.
 #include "core/env/env.h"

@@ -1,5 +1,5 @@
 // The medical-delivery environment: one episode of N UAVs on the grid, stepped with the
-// order of environment.md section 4. A pure function of (config, seed, actions): all
+// order of core/env/RULES.md section 4. A pure function of (config, seed, actions): all
 // randomness comes from one Rng reseeded by reset(). Every buffer is sized in the
 // constructor, so reset() and step() never allocate (unless the task log is recording).
 #pragma once

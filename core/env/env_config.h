@@ -1,4 +1,4 @@
-// Every parameter of the medical-delivery environment (spec: environment.md).
+// Every parameter of the medical-delivery environment (spec: core/env/RULES.md).
 // The defaults here are the spec's defaults; the keys that set them from INI files
 // and the command line are declared once in env_keys.cpp.
 #pragma once
@@ -12,7 +12,7 @@ enum class Urgency : int { kCritical = 0, kUrgent = 1, kStandard = 2 };
 inline constexpr int kUrgencyCount = 3;
 
 // reward.shaping: the paper's table literally, or its three distance-based rows replaced by
-// a potential-based term (environment.md section 5a).
+// a potential-based term (core/env/RULES.md section 5a).
 enum class Shaping : int { kTable = 0, kPotential = 1 };
 
 struct RewardConfig {

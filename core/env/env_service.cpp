@@ -34,7 +34,7 @@ void Env::refill(int i) {
 
 namespace {
 // Service energy is drawn down to zero but never refused, so a grounded UAV that is
-// already on its target still delivers (environment.md section 2).
+// already on its target still delivers (core/env/RULES.md section 2).
 void pay_service(Uav& uav, double service_wh, EpisodeMetrics& metrics) {
   const double paid = std::min(uav.battery_wh, service_wh);
   uav.battery_wh -= paid;

@@ -1,4 +1,4 @@
-// The rewards that depend on where a UAV stands relative to its target (environment.md
+// The rewards that depend on where a UAV stands relative to its target (core/env/RULES.md
 // sections 5 and 5a): with reward.shaping = table the paper's task-proximity row (paid in
 // phase 8; distance reduction and progress are paid with the moves), with
 // reward.shaping = potential the term gamma Phi_i(s') - Phi_i(s) in place of all three.

@@ -1,5 +1,5 @@
 // Step phases 4-6: deadlines (expiry, lateness, deaths), clinic inventories and their
-// restock tasks, and random arrivals (environment.md sections 3 and 4).
+// restock tasks, and random arrivals (core/env/RULES.md sections 3 and 4).
 #include "core/env/env.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Per-episode metrics (environment.md section 8), the return split by reward row, and
+// Per-episode metrics (core/env/RULES.md section 8), the return split by reward row, and
 // behaviour counters. Counters balance:
 // tasks_created = delivered + expired + active_at_end (dropped arrivals are apart).
 //

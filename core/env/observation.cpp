@@ -1,4 +1,4 @@
-// The observation of one UAV (environment.md section 7), written straight into the
+// The observation of one UAV (core/env/RULES.md section 7), written straight into the
 // caller's buffer: float32, coordinates divided by the grid size. Layout:
 //   own (5) | others 3 x (N-1) | k pending tasks 9 x k | held task (6) | nearest depot (2) |
 //   nearest clinic (2) | global (3) | mission progress (1, with obs.mission_progress)

@@ -1,4 +1,4 @@
-// The rows of the reward table (environment.md section 5, and the potential-based
+// The rows of the reward table (core/env/RULES.md section 5, and the potential-based
 // shaping of section 5a), so that a return can be split into what paid for it: every
 // reward the simulator pays goes through one row, and the rows add up to the return.
 #pragma once

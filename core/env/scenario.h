@@ -1,4 +1,4 @@
-// Where the depots and clinics are (environment.md section 1): read from a CSV of
+// Where the depots and clinics are (core/env/RULES.md section 1): read from a CSV of
 // `name,role,lat,lon` rows (the built-in Brussels one, or --scenario FILE), projected onto
 // the grid with the spec's equirectangular projection, and checked: every facility used
 // lies inside the grid and no two share a cell. Also precomputes, per cell, which
@@ -83,7 +83,7 @@ class Scenario {
   std::vector<int> source_depot_;
 };
 
-// The projection of environment.md section 1, exposed for tests and `uavmarl scenario`.
+// The projection of core/env/RULES.md section 1, exposed for tests and `uavmarl scenario`.
 Cell project_to_grid(double lat, double lon, const EnvConfig& config);
 
 }  // namespace uavmarl

@@ -1,4 +1,4 @@
-// A delivery task (environment.md section 3): supplies from a source depot to a target
+// A delivery task (core/env/RULES.md section 3): supplies from a source depot to a target
 // clinic, with an urgency class and a deadline. Patient tasks come from random arrivals;
 // restock tasks come from a clinic whose inventory ran low and have no patient.
 #pragma once
@@ -22,7 +22,7 @@ struct Task {
   bool patient_alive = true;
 };
 
-// One row of the task table written with recorded trajectories (results.md).
+// One row of the task table written with recorded trajectories (results/README.md).
 struct TaskRecord {
   int id = 0;
   int source_depot = 0;

@@ -1,4 +1,4 @@
-// The per-episode metrics as named columns (environment.md section 8), declared once:
+// The per-episode metrics as named columns (core/env/RULES.md section 8), declared once:
 // the /eval/episodes table, the /eval/summary attributes and the printed table all
 // read this list, so a metric added here appears everywhere.
 #pragma once

@@ -1,4 +1,4 @@
-// Mean and 95% confidence interval of each episode metric (results.md, /eval/summary).
+// Mean and 95% confidence interval of each episode metric (results/README.md, /eval/summary).
 // The interval is Student's t on the episodes' sample standard deviation; episodes where
 // a rate is undefined (NaN: no task of that class) are left out of that metric.
 #pragma once

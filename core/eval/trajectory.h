@@ -1,4 +1,4 @@
-// A recorded episode (results.md, /eval/trajectories/<episode>): per step t, where each
+// A recorded episode (results/README.md, /eval/trajectories/<episode>): per step t, where each
 // UAV was and what it carried when it chose actions[t], and the reward it got for it;
 // plus the table of every task of the episode.
 #pragma once

@@ -1,4 +1,4 @@
-// A fixed-capacity blocking FIFO between threads (IMPALA's learner queue, algorithms.md
+// A fixed-capacity blocking FIFO between threads (IMPALA's learner queue, algorithms/README.md
 // "Asynchrony, made real"): push() waits while the queue is full, pop() while it is empty,
 // and close() wakes every waiter so producers and consumers can stop cleanly, never
 // stranded on a full or an empty queue. The ring buffer is sized once, so pushing and

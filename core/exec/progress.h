@@ -1,4 +1,4 @@
-// Progress of long work (cli.md): on a terminal one line rewritten in place; otherwise
+// Progress of long work (cli/README.md): on a terminal one line rewritten in place; otherwise
 // (batch jobs, pipes) a plain log line at most every `log_every_s` seconds; nothing when
 // quiet. Thread-safe: workers may report from any thread.
 #pragma once

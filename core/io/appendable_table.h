@@ -1,8 +1,8 @@
 // A table that grows a row at a time and is on disk after every row: /train/curve gets a
-// row per training iteration (results.md), so a run killed at any point leaves every
+// row per training iteration (results/README.md), so a run killed at any point leaves every
 // finished iteration readable. The dataset is extendible (unlimited, chunked, shuffle +
 // gzip) with a fixed schema; a resumed run reopens it and continues (kafka-to-nexus's
-// ExtensibleDataset, STYLE.md).
+// ExtensibleDataset, README.md#layout).
 #pragma once
 
 #include <hdf5.h>

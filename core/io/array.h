@@ -1,5 +1,5 @@
 // N-dimensional numeric arrays: trajectories (positions [T, N, 2] int16, actions [T, N]
-// int8, rewards [T, N] float32) and checkpoint tensors (results.md). Reading is strict
+// int8, rewards [T, N] float32) and checkpoint tensors (results/README.md). Reading is strict
 // about the element type, so a checkpoint never resumes through a silent conversion.
 #pragma once
 

@@ -1,4 +1,4 @@
-// A results file is never half-written and never overwritten silently (results.md): it
+// A results file is never half-written and never overwritten silently (results/README.md): it
 // is written as NAME.h5.partial and renamed to NAME.h5 only by commit(). Dropping it
 // without commit removes the partial file; keep_partial() instead leaves it for --resume.
 // An existing NAME.h5 is refused unless replacing was asked for (--overwrite), and even

@@ -1,4 +1,4 @@
-// Attributes make a results file self-describing (results.md): the run metadata on `/`,
+// Attributes make a results file self-describing (results/README.md): the run metadata on `/`,
 // grid sizes on /scenario, the summary statistics on /eval/summary. Writing an attribute
 // that exists replaces it. Strings are variable-length UTF-8; integers int64; reals float64.
 #pragma once

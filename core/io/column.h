@@ -1,5 +1,5 @@
 // The column types a results table may hold, and a table's schema. The set is what the
-// result files need (results.md) and what pandas reads without surprises: signed
+// result files need (results/README.md) and what pandas reads without surprises: signed
 // integers, uint8, float32/64, bool, and variable-length UTF-8 strings.
 #pragma once
 

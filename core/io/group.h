@@ -1,5 +1,5 @@
 // Groups organise a results file (/scenario, /train, /eval/trajectories/<episode>, see
-// results.md); these are the operations the writers and readers need on them.
+// results/README.md); these are the operations the writers and readers need on them.
 #pragma once
 
 #include <hdf5.h>

@@ -1,5 +1,5 @@
 // How datasets are laid out on disk, decided in one place for tables and arrays alike:
-// chunked, shuffle then gzip level 4 (results.md), chunks sized to stay well inside
+// chunked, shuffle then gzip level 4 (results/README.md), chunks sized to stay well inside
 // HDF5's 1 MiB chunk cache. Empty datasets are contiguous, since a chunk cannot be
 // larger than a fixed extent of zero.
 #pragma once

@@ -1,5 +1,5 @@
 // A results table held in memory, column by column, before write_table() stores it as one
-// compound dataset (results.md: /eval/episodes, /scenario/depots, sweep.h5). Fill it by
+// compound dataset (results/README.md: /eval/episodes, /scenario/depots, sweep.h5). Fill it by
 // rows (add_row) or by columns (the vectors add_column and column return); both stay
 // typed. References from add_column/column stay valid as more columns are added.
 //

@@ -1,5 +1,5 @@
 // Tables on disk: write_table stores a Table as one compound dataset that reads cleanly
-// as `pandas.DataFrame(f["eval/episodes"][:])` (results.md); the readers serve the tests,
+// as `pandas.DataFrame(f["eval/episodes"][:])` (results/README.md); the readers serve the tests,
 // --resume and the sweep summary, which rebuilds sweep.h5 from the cell files.
 #pragma once
 

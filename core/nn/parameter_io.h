@@ -1,4 +1,4 @@
-// Checkpoints of networks and of their optimizer in HDF5 (results.md, /train/checkpoint):
+// Checkpoints of networks and of their optimizer in HDF5 (results/README.md, /train/checkpoint):
 // one dataset per tensor, named as in the ParameterSet ("actor/0/weight" becomes nested
 // groups), of the set's element type (float32 or float64), shape [rows, cols] stored
 // row-major, so h5py reads f["actor/0/weight"][:] as torch's [out, in] weight; biases are

@@ -1,4 +1,4 @@
-// /bench (results.md): the rows `uavmarl bench` measured, as one table.
+// /bench (results/README.md): the rows `uavmarl bench` measured, as one table.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// /eval (results.md): a row per evaluation episode, the summary statistics as
+// /eval (results/README.md): a row per evaluation episode, the summary statistics as
 // attributes, and the recorded trajectories.
 #pragma once
 

@@ -1,4 +1,4 @@
-// What makes a result file self-describing (results.md, root attributes): the version
+// What makes a result file self-describing (results/README.md, root attributes): the version
 // and commit that made it, when, where, how it was invoked and the whole resolved
 // configuration as INI text, enough to rerun it.
 #pragma once

@@ -1,4 +1,4 @@
-// /scenario (results.md): the facilities a run used, as compound tables `depots` and
+// /scenario (results/README.md): the facilities a run used, as compound tables `depots` and
 // `clinics` (name, lat, lon, x, y), with the grid's size as attributes.
 #pragma once
 

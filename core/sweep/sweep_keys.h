@@ -1,4 +1,4 @@
-// The [sweep] keys: the axes of `uavmarl sweep` (cli.md), declared in the schema like every
+// The [sweep] keys: the axes of `uavmarl sweep` (cli/README.md), declared in the schema like every
 // other key, so one experiment file can describe a whole sweep:
 //   [sweep]
 //   algo = ppo,greedy            # registered algorithms and heuristic policies

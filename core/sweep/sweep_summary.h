@@ -1,4 +1,4 @@
-// sweep.h5 (results.md): one row per cell of the sweep, rebuilt from whatever cell files
+// sweep.h5 (results/README.md): one row per cell of the sweep, rebuilt from whatever cell files
 // exist, so it can be regenerated at any time (`uavmarl sweep --summarise`) and a shard
 // that finishes sees every other shard's finished cells. The table /cells reads as
 // pandas.DataFrame(f["cells"][:]):

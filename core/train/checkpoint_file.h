@@ -1,4 +1,4 @@
-// Checkpoints of a training run (results.md): /train/checkpoint holds the learner's state
+// Checkpoints of a training run (results/README.md): /train/checkpoint holds the learner's state
 // (what `eval --checkpoint` loads), sampler/ (environments mid-episode, recurrent states)
 // and loop/ (iteration, steps, the episode window).
 //

@@ -1,4 +1,4 @@
-// /train/curve (results.md): a row per training iteration, on disk after every row, and
+// /train/curve (results/README.md): a row per training iteration, on disk after every row, and
 // the same rows in memory, so every checkpoint can carry the curve up to its iteration
 // and a resumed run (whose live file may have been cut by SIGKILL) can write it again.
 #pragma once

@@ -1,4 +1,4 @@
-// Keys of `uavmarl train` shared by every algorithm (algorithms.md, "Shared"): the budget,
+// Keys of `uavmarl train` shared by every algorithm (algorithms/README.md, "Shared"): the budget,
 // how steps are counted, the logical workers, checkpoints.
 #pragma once
 

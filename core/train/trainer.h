@@ -1,6 +1,6 @@
 // The training loop every algorithm shares: iterations until the budget is spent (counted
 // as train.count_steps_by), a learning-curve row appended and flushed after each
-// (results.md), progress, a hook after each iteration (checkpoints), and a stop at the
+// (results/README.md), progress, a hook after each iteration (checkpoints), and a stop at the
 // next iteration boundary on SIGINT/SIGTERM or when a loss turns non-finite.
 #pragma once
 

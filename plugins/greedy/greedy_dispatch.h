@@ -1,4 +1,4 @@
-// The `greedy` baseline (algorithms.md): a central dispatcher that sees the full state.
+// The `greedy` baseline (algorithms/README.md): a central dispatcher that sees the full state.
 // Each step it assigns free UAVs to pending tasks, earliest deadline first, each task to
 // the nearest free UAV (one UAV per task); a UAV with a task flies to its clinic by a
 // shortest path, and idle UAVs park at the nearest depot (staying there refills them).

@@ -1,4 +1,4 @@
-// The `random` baseline (algorithms.md, heuristic policies): every UAV picks one of the
+// The `random` baseline (algorithms/README.md, heuristic policies): every UAV picks one of the
 // five actions uniformly. Seeded per episode, so evaluations repeat exactly.
 #include "core/env/rng.h"
 #include "plugins/plugin_api.h"

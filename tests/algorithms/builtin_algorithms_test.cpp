@@ -1,5 +1,5 @@
 // The built-in algorithms are registered under the names the spec gives them, `uavmarl
-// list` shows them, and their keys default to the values of algorithms.md (RLlib's).
+// list` shows them, and their keys default to the values of algorithms/README.md (RLlib's).
 #include <gtest/gtest.h>
 
 #include "algorithms/a2c/a2c_config.h"

@@ -1,4 +1,4 @@
-// results/plot_sweep.py end to end, as results.md promises: on a tiny sweep made by the real
+// results/plot_sweep.py end to end, as results/README.md promises: on a tiny sweep made by the real
 // binary it draws every figure as a PNG and writes a markdown table whose rows carry the
 // numbers of the cell files' /eval/summary (read back here through the HDF5 API); it skips
 // sweep.h5 and unfinished files, and refuses, with exit code 2 and the file's name, a folder

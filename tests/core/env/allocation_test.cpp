@@ -1,4 +1,4 @@
-// environment.md section 7 ("Build it without heap allocation per step"), and env.h's
+// core/env/RULES.md section 7 ("Build it without heap allocation per step"), and env.h's
 // promise that reset() and step() never allocate: a counting replacement of the global
 // operator new, active only on this thread while the measured loop runs.
 #include <gtest/gtest.h>

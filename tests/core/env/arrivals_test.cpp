@@ -1,4 +1,4 @@
-// environment.md section 3 (arrivals) and phase 6: the max_active cap and dropped
+// core/env/RULES.md section 3 (arrivals) and phase 6: the max_active cap and dropped
 // arrivals, t_created, source depots, and the arrival/urgency/clinic distributions.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// environment.md section 4, phase 7 (communication): range on cell centres, sightings and
+// core/env/RULES.md section 4, phase 7 (communication): range on cell centres, sightings and
 // their age, relay over connected components, the comm_contacts metric.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// environment.md section 4, phase 4 (deadlines) and the violation/mortality rows of
+// core/env/RULES.md section 4, phase 4 (deadlines) and the violation/mortality rows of
 // section 5: pending expiry, held tasks going late once, deaths, penalty attribution.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// environment.md section 8 (determinism): an episode is a pure function of (config, seed,
+// core/env/RULES.md section 8 (determinism): an episode is a pure function of (config, seed,
 // actions); VecEnv gives the same bits whatever the thread count; environment k's
 // episode e is seeded derive_seed(seed, k, e).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// environment.md section 6: mission success, failure when every UAV is grounded, and
+// core/env/RULES.md section 6: mission success, failure when every UAV is grounded, and
 // truncation at max_steps, reported apart.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Shared helpers for the simulator tests (tests/core/env/*_test.cpp): tiny custom
 // scenarios whose facilities land in chosen cells (through the inverse of the projection of
-// environment.md section 1), a world wrapper that steps one Env with explicit actions, and
+// core/env/RULES.md section 1), a world wrapper that steps one Env with explicit actions, and
 // two simple policies (uniform random, and a "seek" heuristic that delivers tasks) used for
 // random play. Everything here is header-only and deterministic.
 #pragma once

@@ -1,6 +1,6 @@
 // Invariants of every step under random and heuristic play, many seeds and fleet sizes:
 // positions on the grid, payload and battery bounds, task ownership, max_active, and
-// finite observations of the right size (environment.md sections 2, 3, 7, 8).
+// finite observations of the right size (core/env/RULES.md sections 2, 3, 7, 8).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// environment.md section 3 (inventories) and phase 5: consumption with waiting patients,
+// core/env/RULES.md section 3 (inventories) and phase 5: consumption with waiting patients,
 // restock tasks (threshold, urgency, one open per clinic, max_active), delivered units.
 #include <gtest/gtest.h>
 

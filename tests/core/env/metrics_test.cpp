@@ -1,4 +1,4 @@
-// environment.md section 8 (metrics) and the conflicts metric of section 2: counters that
+// core/env/RULES.md section 8 (metrics) and the conflicts metric of section 2: counters that
 // balance over random play, on_time_feasible, conflicts, distance and energy, rates.
 #include <gtest/gtest.h>
 

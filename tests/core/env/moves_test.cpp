@@ -1,4 +1,4 @@
-// environment.md section 2 (UAVs): action directions, off-grid moves, energy, grounding.
+// core/env/RULES.md section 2 (UAVs): action directions, off-grid moves, energy, grounding.
 #include <gtest/gtest.h>
 
 #include "core/env/env.h"

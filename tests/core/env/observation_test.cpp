@@ -1,4 +1,4 @@
-// environment.md section 7: observation size and layout, every field's position and value
+// core/env/RULES.md section 7: observation size and layout, every field's position and value
 // in hand-built states, the ordering of other UAVs and pending tasks, zero-fill.
 #include <gtest/gtest.h>
 

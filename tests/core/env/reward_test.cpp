@@ -1,4 +1,4 @@
-// environment.md section 5: every row of the reward table, with the expected value of each
+// core/env/RULES.md section 5: every row of the reward table, with the expected value of each
 // step computed by hand from the defaults (paper Table II).
 #include <gtest/gtest.h>
 

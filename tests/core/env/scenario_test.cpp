@@ -1,4 +1,4 @@
-// environment.md section 1 (World) and section 2 (homes): the equirectangular projection,
+// core/env/RULES.md section 1 (World) and section 2 (homes): the equirectangular projection,
 // the built-in Brussels facilities, nearest-depot sourcing, and the scenario CSV checks.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// environment.md section 4, phase 3 (service): refill, pickup priority, delivery on time,
+// core/env/RULES.md section 4, phase 3 (service): refill, pickup priority, delivery on time,
 // service energy and time, one task per UAV, the random service order.
 #include <gtest/gtest.h>
 

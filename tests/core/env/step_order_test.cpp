@@ -1,4 +1,4 @@
-// environment.md section 4: the phases of one step, in order. Each test builds a situation
+// core/env/RULES.md section 4: the phases of one step, in order. Each test builds a situation
 // whose outcome depends on the order of two phases.
 #include <gtest/gtest.h>
 

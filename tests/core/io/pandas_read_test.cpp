@@ -1,4 +1,4 @@
-// The promise of results.md, checked with the readers users have: h5py + pandas read a
+// The promise of results/README.md, checked with the readers users have: h5py + pandas read a
 // written table into a clean frame, with bool and string columns where they belong.
 #include <gtest/gtest.h>
 
