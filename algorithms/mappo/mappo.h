@@ -1,4 +1,4 @@
-// MAPPO (algorithms.md, "MAPPO"; Yu et al. 2022), registered as `mappo`: PPO with a
+// MAPPO (algorithms/README.md, "mappo"; Yu et al. 2022), registered as `mappo`: PPO with a
 // centralised critic. The actor is the decentralised policy every UAV shares, on its own
 // observation, so execution is unchanged: a checkpoint's policy is the same NetPolicy over
 // the actor as ppo's, and evaluation never needs the global state. The critic reads the

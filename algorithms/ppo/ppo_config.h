@@ -1,4 +1,4 @@
-// PPO's keys (algorithms/README.md, "PPO"): RLlib's PPOConfig defaults but for six
+// PPO's keys (algorithms/README.md, "PPO"): RLlib's PPOConfig defaults but for seven
 // settings found by the ablation in the README (lr, lambda, batch, minibatch, epochs, value
 // clamp, entropy); the preset rllib-defaults restores RLlib's values; experiments/paper/
 // holds the paper's overrides (hidden 512-256-128).

@@ -1,4 +1,4 @@
-// The global state a centralised critic reads (MAPPO, algorithms.md "MAPPO"), written
+// The global state a centralised critic reads (MAPPO, algorithms/README.md "mappo"), written
 // relative to one UAV straight into the caller's buffer: float32, coordinates divided by
 // the grid size as in the observation (observation.cpp). Layout, global_state_size floats:
 //   every UAV in id order, 5 each:  x / width, y / height, payload / payload_max,

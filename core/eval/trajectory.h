@@ -1,4 +1,4 @@
-// A recorded episode (results.md, /eval/trajectories/<episode>), a complete account of it:
+// A recorded episode (results/README.md, /eval/trajectories/<episode>), a complete account of it:
 // per step t, the state in which actions[t] was chosen (positions, payload, battery, clinic
 // inventories, and the observation each UAV acted on), the actions, and their outcome (the
 // reward of each UAV, also split by reward row); the state after the last step; and the
