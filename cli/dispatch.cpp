@@ -19,10 +19,10 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"train", run_train, "train a learning algorithm; curve, checkpoint and evaluation to HDF5"},
-    {"eval", run_eval, "evaluate a heuristic policy for E episodes; results to HDF5"},
+    {"eval", run_eval, "evaluate a policy or a checkpoint for E episodes; results to HDF5"},
     {"sweep", run_sweep,
      "run the product of axes (algorithms x fleets x arrival rates x seeds x keys) as cells"},
-    {"bench", run_bench, "measure simulator throughput (bench env)"},
+    {"bench", run_bench, "measure simulator, network and training speed (bench env, nn, train)"},
     {"list", run_list, "list the registered policies, algorithms and plug-ins"},
     {"scenario", run_scenario, "draw the grid and the facility table; check a scenario file"},
 };

@@ -227,11 +227,12 @@ std::unique_ptr<Policy> Ppo::make_policy(bool stochastic) const {
 }
 
 void register_ppo(Registry& registry) {
-  registry.add_algorithm({"ppo",
-                          "PPO, separate actor and critic MLPs (RLlib defaults)",
-                          [](config::Schema& schema) { declare_ppo_keys(schema); },
-                          [](const TrainContext& c) { return std::make_unique<Ppo>(c); },
-                          {}});
+  registry.add_algorithm(
+      {"ppo",
+       "PPO, separate actor and critic MLPs (RLlib defaults but for 7 keys: README)",
+       [](config::Schema& schema) { declare_ppo_keys(schema); },
+       [](const TrainContext& c) { return std::make_unique<Ppo>(c); },
+       {}});
   registry.add_algorithm({"ppo-large",
                           "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
                           [](config::Schema& schema) {
