@@ -5,7 +5,7 @@
 // the clamped squared value error and the KL penalty, and after the iteration the KL
 // coefficient's adaptation. Every buffer is sized once in the constructor.
 //
-// Two registered variants run this same code over different networks (PolicyValueNet):
+// Three registered variants run this same code over different networks (PolicyValueNet):
 //   ppo        separate actor and critic MLPs, keys ppo.*, hidden 256,256
 //   ppo-large  one trunk shared by actor and critic with a logits and a value head
 //              (RLlib's vf_share_layers: the trunk gets both heads' gradients, the value
@@ -14,7 +14,7 @@
 //              mappo.h): it reads [observation ; global state], the actor the observation
 //              alone; value targets optionally normalised (value_normalizer.h), keys mappo.*.
 // ppo-large has its own section rather than reusing ppo.* so that a key means one thing
-// in a stored configuration; its keys have ppo's defaults but for the hidden sizes.
+// in a stored configuration; its keys keep RLlib's values (ppo_config.h).
 #pragma once
 
 #include <memory>

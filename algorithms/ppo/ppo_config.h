@@ -3,10 +3,11 @@
 // clamp, entropy); the preset rllib-defaults restores RLlib's values; experiments/paper/
 // holds the paper's overrides (hidden 512-256-128).
 //
-// Each PPO variant has its keys under its own section: `ppo.*` for `ppo`, `ppo_large.*`
-// for `ppo-large`, the same keys with the same defaults but for the hidden sizes (512,
-// 512, 256: the shared trunk). A key then means one thing in a result file's stored
-// configuration, and tuning one variant never changes another.
+// Each PPO variant has its keys under its own section: `ppo.*` for `ppo`, `mappo.*` for
+// `mappo` (the same defaults), `ppo_large.*` and `ppo_lstm.*` (RLlib's values, with their
+// own hidden sizes: a shared trunk needs the value error clamped). A key then means one
+// thing in a result file's stored configuration, and tuning one variant never changes
+// another.
 #pragma once
 
 #include <cstdint>

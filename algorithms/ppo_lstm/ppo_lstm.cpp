@@ -9,7 +9,6 @@
 #include "algorithms/ppo_lstm/lstm_policy.h"
 #include "core/env/vec_env_state.h"
 #include "core/error.h"
-#include "core/train/shaping_gamma.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
@@ -17,6 +16,7 @@
 #include "core/nn/parameter_io.h"
 #include "core/registry.h"
 #include "core/train/rng_io.h"
+#include "core/train/shaping_gamma.h"
 
 namespace uavmarl {
 namespace {
@@ -57,16 +57,16 @@ PpoLstm::PpoLstm(const TrainContext& context)
       kl_coeff_(config_.ppo.kl_coeff),
       chunker_(0, 0, 1) {
   const PpoConfig& ppo = config_.ppo;
-  check_shaping_gamma(context.env, ppo.gamma, "ppo.gamma");
+  check_shaping_gamma(context.env, ppo.gamma, "ppo_lstm.gamma");
   fragment_ = ppo_fragment_length(ppo, train_, context.env.fleet_size);
   agents_ = envs_.agents();
   obs_size_ = envs_.observation_size();
   cell_ = config_.cell_size;
   samples_ = static_cast<int64_t>(agents_) * fragment_;
   if (samples_ < ppo.minibatch_size) {
-    throw UsageError("ppo.minibatch_size = " + std::to_string(ppo.minibatch_size) +
+    throw UsageError("ppo_lstm.minibatch_size = " + std::to_string(ppo.minibatch_size) +
                      " is larger than an iteration's " + std::to_string(samples_) +
-                     " samples (ppo.train_batch_size, train.workers x train.envs_per_worker, "
+                     " samples (ppo_lstm.train_batch_size, train.workers x train.envs_per_worker, "
                      "fleet.size); allowed: at most " +
                      std::to_string(samples_));
   }

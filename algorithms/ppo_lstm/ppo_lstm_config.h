@@ -1,8 +1,9 @@
 // ppo-lstm's keys (algorithms/README.md, "PPO", variant `ppo-lstm`). RLlib runs an LSTM policy as
-// the same PPOConfig with model.use_lstm set, so every PPO key (`ppo.*`, declared by
-// ppo_config.h) keeps its meaning here, `ppo.hidden` included: it is the dense trunk
-// (RLlib's fcnet_hiddens, which the LSTM wrapper keeps in front of the LSTM). Two keys
-// are the LSTM's own:
+// the same PPOConfig with model.use_lstm set, so ppo-lstm has every PPO key in its own
+// section, `ppo_lstm.*` (declared by ppo_config.h, at RLlib's values, so tuning ppo never
+// changes ppo-lstm), `ppo_lstm.hidden` included: it is the dense trunk (RLlib's
+// fcnet_hiddens, which the LSTM wrapper keeps in front of the LSTM). Two keys are the
+// LSTM's own:
 //   ppo_lstm.cell_size    256  RLlib lstm_cell_size: units of the LSTM's h and c
 //   ppo_lstm.max_seq_len   20  RLlib max_seq_len: steps per training chunk (truncated BPTT)
 #pragma once
@@ -19,8 +20,7 @@ struct PpoLstmConfig {
   int max_seq_len = 20;
 };
 
-// Declares ppo_lstm.*, and ppo.* unless the schema has them already (the `ppo` entry
-// declares them too; whichever comes first wins, the declarations are the same).
+// Declares ppo_lstm.*: the PPO keys and the two LSTM keys.
 void declare_ppo_lstm_keys(config::Schema& schema);
 PpoLstmConfig ppo_lstm_config_from(const config::Config& config);
 

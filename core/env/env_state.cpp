@@ -72,7 +72,7 @@ void Env::check_state(const EnvState& state) const {
     check_cell(name + " cell", state.uavs[i].cell, *scenario_);
     check_range(name + " task_id", state.uavs[i].task_id, -1, state.next_task_id);
     check_range(name + " last_move", state.uavs[i].last_move, 0, kActionCount);
-    check_range(name + " delivered", state.uavs[i].delivered, 0, state.next_task_id + 1);
+    check_range(name + " delivered", state.uavs[i].delivered, 0, int64_t{state.next_task_id} + 1);
   }
   for (size_t k = 0; k < state.known.size(); ++k) {
     check_cell("known[" + std::to_string(k) + "] cell", state.known[k].cell, *scenario_);

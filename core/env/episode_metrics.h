@@ -3,8 +3,9 @@
 // tasks_created = delivered + expired + active_at_end (dropped arrivals are apart).
 //
 // for_each_metric_field lists every stored field once, with its name: the checkpoint codec
-// (vec_env_state.cpp) is driven by it, so a field added here is saved and restored
-// without another list to keep in step.
+// (vec_env_state.cpp) is driven by it, so a field listed there is saved and restored with
+// no other list to keep in step (a static_assert on the struct's size there catches a
+// field added here but not listed).
 #pragma once
 
 #include <array>

@@ -35,5 +35,6 @@ inline constexpr std::array<std::string_view, kRewardRowCount> kRewardRowNames =
     "move_cost",          "idle",      "shaping"};
 
 inline constexpr int row_index(RewardRow row) { return static_cast<int>(row); }
+static_assert(row_index(RewardRow::kShaping) + 1 == kRewardRowCount);
 
 }  // namespace uavmarl

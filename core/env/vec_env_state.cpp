@@ -46,6 +46,10 @@ constexpr std::string_view kFormat = "uavmarl.vec_env_state/2";
 // A field added to one of these structs must be saved and loaded here too; these sizes
 // make the build fail until it is (update them with the tables below).
 static_assert(sizeof(Uav) == 40, "Uav changed: update kUavColumns in vec_env_state.cpp");
+// The codec is driven by for_each_metric_field; this size catches a field added to the
+// struct but not to that list (which would otherwise restore as zero after a resume).
+static_assert(sizeof(EpisodeMetrics) == 296,
+              "EpisodeMetrics changed: list the new field in for_each_metric_field");
 static_assert(sizeof(Task) == 32, "Task changed: update kTaskColumns in vec_env_state.cpp");
 static_assert(sizeof(Sighting) == 12, "Sighting changed: update kKnownColumns");
 static_assert(sizeof(StepResult) == 3, "StepResult changed: update kLastColumns");

@@ -42,7 +42,10 @@ EvalJobResult run_eval_job(const EvalJob& job) {
   LoadedCheckpoint trained;
   PolicyFactory make_policy;
   if (!job.checkpoint.empty()) {
-    trained = load_checkpoint(job.checkpoint, *job.registry, config.schema(), env, scenario);
+    const std::string precision =
+        config.schema().contains("nn.precision") ? config.get_text("nn.precision") : "";
+    trained =
+        load_checkpoint(job.checkpoint, *job.registry, config.schema(), env, scenario, precision);
     result.policy = trained.algorithm;
     make_policy = [&](const PolicyContext& c) {
       return trained.trained->make_policy(c.stochastic);

@@ -12,7 +12,8 @@ namespace uavmarl {
 
 LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& registry,
                                  const config::Schema& schema, const EnvConfig& env,
-                                 std::shared_ptr<const Scenario> scenario) {
+                                 std::shared_ptr<const Scenario> scenario,
+                                 const std::string& precision) {
   if (!std::filesystem::is_regular_file(path)) {
     throw UsageError("--checkpoint: '" + path + "' is not a file");
   }
@@ -31,6 +32,9 @@ LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& regist
   }
   config::Config stored(schema);
   config::apply_ini_text(stored, h5::read_string_attr(file, "config"), path + ":config");
+  if (!precision.empty() && schema.contains("nn.precision")) {
+    stored.set("nn.precision", precision, "the evaluating command");
+  }
   LoadedCheckpoint loaded;
   loaded.algorithm = h5::read_string_attr(file, "algorithm");
   const AlgorithmEntry& entry = registry.algorithm(loaded.algorithm);

@@ -3,7 +3,7 @@
 // iteration where no episode ended. The window is part of a checkpoint: a resumed run
 // must write the same rows as an uninterrupted one.
 //
-// Each episode is kept as the values of window_fields(): return, success, length,
+// Each episode is kept as the values of fields(): return, success, length,
 // mission time, deliveries, and the return split by reward row.
 #pragma once
 

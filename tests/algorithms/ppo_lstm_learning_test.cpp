@@ -26,12 +26,10 @@ namespace uavmarl {
 namespace {
 
 using test::kTinyWorld;
-// ppo-lstm reads ppo.* keys; its tiny-world settings were found under RLlib's values, which
-// the preset restores (a shared recurrent trunk wants the value loss clamped, as ppo-large).
 const std::string kTinyLstm =
-    " --preset rllib-defaults --algo ppo-lstm --ppo.lr 1e-3 --ppo.hidden 32 --ppo_lstm.cell_size "
+    " --algo ppo-lstm --ppo_lstm.lr 1e-3 --ppo_lstm.hidden 32 --ppo_lstm.cell_size "
     "16 "
-    "--ppo.vf_loss_coeff 0.01 --ppo.num_epochs 8 --ppo.train_batch_size 2000 "
+    "--ppo_lstm.vf_loss_coeff 0.01 --ppo_lstm.num_epochs 8 --ppo_lstm.train_batch_size 2000 "
     "--train.workers 4 --quiet --seed 5";
 
 double summary(const std::string& path, const std::string& attr) {

@@ -52,10 +52,10 @@ struct TinyLstm {
     set("scenario.file", data + "tiny_scenario.csv");
     set("train.workers", "1");
     set("train.envs_per_worker", "2");
-    set("ppo.rollout_fragment_length", std::to_string(kFragment));
-    set("ppo.minibatch_size", "40");
-    set("ppo.num_epochs", "2");
-    set("ppo.hidden", "8");
+    set("ppo_lstm.rollout_fragment_length", std::to_string(kFragment));
+    set("ppo_lstm.minibatch_size", "40");
+    set("ppo_lstm.num_epochs", "2");
+    set("ppo_lstm.hidden", "8");
     set("ppo_lstm.cell_size", std::to_string(cell));
     env = env_config_from(config);
     scenario = Scenario::load(env);
