@@ -180,19 +180,27 @@ void general_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S
 
 }  // namespace
 
+ProductShape product_shape(Index a_rows, Index a_cols, Op op_a, Index b_rows, Index b_cols, Op op_b,
+                           Index c_rows, Index c_cols, const char* what) {
+  const bool ta = op_a == Op::kTransposed;
+  const bool tb = op_b == Op::kTransposed;
+  const ProductShape shape{ta ? a_cols : a_rows, tb ? b_rows : b_cols, ta ? a_rows : a_cols};
+  const Index kb = tb ? b_cols : b_rows;
+  if (shape.k != kb || c_rows != shape.m || c_cols != shape.n) {
+    throw std::invalid_argument(std::string(what) + " of " + shape_text(shape.m, shape.k) +
+                                " and " + shape_text(kb, shape.n) + " into " +
+                                shape_text(c_rows, c_cols));
+  }
+  return shape;
+}
+
 template <class S>
 void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
                  MatrixRef<S> c) {
   const bool ta = op_a == Op::kTransposed;
   const bool tb = op_b == Op::kTransposed;
-  const Index m = ta ? a.cols() : a.rows();
-  const Index k = ta ? a.rows() : a.cols();
-  const Index kb = tb ? b.cols() : b.rows();
-  const Index n = tb ? b.rows() : b.cols();
-  if (k != kb || c.rows() != m || c.cols() != n) {
-    throw std::invalid_argument("product of " + shape_text(m, k) + " and " + shape_text(kb, n) +
-                                " into " + shape_text(c.rows(), c.cols()));
-  }
+  const auto [m, n, k] = product_shape(a.rows(), a.cols(), op_a, b.rows(), b.cols(), op_b, c.rows(),
+                                       c.cols(), "product");
   if (m == 0 || n == 0 || k == 0) return;
   if (ta || tb || n > kSmallBatch) {
     general_product<S>(a, op_a, b, op_b, c, k);

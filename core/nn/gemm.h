@@ -28,6 +28,14 @@ namespace uavmarl::nn {
 
 enum class Op { kPlain, kTransposed };
 
+// The m x n result and inner size k of op(A) op(B) for operands of these shapes; throws
+// std::invalid_argument naming WHAT and the shapes when they do not agree with C's.
+struct ProductShape {
+  Index m = 0, n = 0, k = 0;
+};
+ProductShape product_shape(Index a_rows, Index a_cols, Op op_a, Index b_rows, Index b_cols, Op op_b,
+                           Index c_rows, Index c_cols, const char* what);
+
 // C += op(A) * op(B); all three column-major with any leading dimension. C must not
 // overlap A or B. Throws std::invalid_argument when the shapes do not agree.
 template <class S>

@@ -162,14 +162,8 @@ void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b
                       MatrixRef<float> c) {
   const bool ta = op_a == Op::kTransposed;
   const bool tb = op_b == Op::kTransposed;
-  const Index m = ta ? a.cols() : a.rows();
-  const Index k = ta ? a.rows() : a.cols();
-  const Index kb = tb ? b.cols() : b.rows();
-  const Index n = tb ? b.rows() : b.cols();
-  if (k != kb || c.rows() != m || c.cols() != n) {
-    throw std::invalid_argument("bf16 product of " + shape_text(m, k) + " and " +
-                                shape_text(kb, n) + " into " + shape_text(c.rows(), c.cols()));
-  }
+  const auto [m, n, k] = product_shape(a.rows(), a.cols(), op_a, b.rows(), b.cols(), op_b, c.rows(),
+                                       c.cols(), "bf16 product");
   if (m == 0 || n == 0 || k == 0) return;
   ThreadContext& context = thread_context();
   Product& p = context.product(m, n, k, ta, tb, c.outerStride());
