@@ -56,16 +56,7 @@ TEST(PpoBf16, SameSeedSameCurveWithOneOrTwoThreads) {
                                      dir.path());
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  auto one = h5::File::open_read_only(dir.file("t1.h5"));
-  auto two = h5::File::open_read_only(dir.file("t2.h5"));
-  for (const char* field : {"episode_return_mean", "policy_loss", "value_loss", "kl", "entropy"}) {
-    const auto a = h5::read_column<double>(one, "train/curve", field);
-    const auto b = h5::read_column<double>(two, "train/curve", field);
-    ASSERT_EQ(a.size(), 4u);
-    for (size_t k = 0; k < a.size(); ++k) {
-      EXPECT_EQ(std::memcmp(&a[k], &b[k], sizeof(double)), 0) << field << " row " << k;
-    }
-  }
+  test::expect_same_curve_bits(dir, 4);
 }
 
 // The weights are fp32 in both precisions, so a checkpoint is the same either way.

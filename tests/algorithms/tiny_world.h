@@ -3,12 +3,14 @@
 // earns about -290 there and never succeeds; greedy earns about +290 with 100% success.
 #pragma once
 
+#include <cstring>
 #include <limits>
 #include <string>
 
 #include "core/io/attribute.h"
 #include "core/io/file.h"
 #include "core/io/group.h"
+#include "core/io/table_io.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl::test {
@@ -21,6 +23,22 @@ inline const std::string kTinyWorld =
 inline double eval_summary(const std::string& path, const std::string& attr) {
   auto file = h5::File::open_read_only(path);
   return h5::read_double_attr(h5::open_group(file, "eval/summary"), attr);
+}
+
+// The learning curves of DIR/t1.h5 and DIR/t2.h5 (the same run on 1 and 2 threads) agree
+// bit for bit in the return and the losses, over ROWS rows.
+inline void expect_same_curve_bits(const ScratchDir& dir, size_t rows) {
+  auto one = h5::File::open_read_only(dir.file("t1.h5"));
+  auto two = h5::File::open_read_only(dir.file("t2.h5"));
+  for (const char* field : {"episode_return_mean", "policy_loss", "value_loss", "kl", "entropy"}) {
+    const auto a = h5::read_column<double>(one, "train/curve", field);
+    const auto b = h5::read_column<double>(two, "train/curve", field);
+    ASSERT_EQ(a.size(), rows) << field;
+    ASSERT_EQ(b.size(), rows) << field;
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(std::memcmp(&a[k], &b[k], sizeof(double)), 0) << field << " row " << k;
+    }
+  }
 }
 
 struct VersusRandom {

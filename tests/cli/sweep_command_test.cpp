@@ -347,11 +347,12 @@ TEST(SweepCommand, SigkillAtAnyMomentThenTheSameCommandFinishesEveryCell) {
 bool training_works() {
   static const bool works = [] {
     test::ScratchDir dir;
-    return test::run_uavmarl("train" + kTinyWorld +
-                                 " --ppo.hidden 8 --train.workers 1 --train.envs_per_worker 1 "
-                                 "--ppo.train_batch_size 100 --ppo.minibatch_size 50 --train.env_steps 100 "
-                                 "--episodes 1 --quiet --out t.h5",
-                             dir.path())
+    return test::run_uavmarl(
+               "train" + kTinyWorld +
+                   " --ppo.hidden 8 --train.workers 1 --train.envs_per_worker 1 "
+                   "--ppo.train_batch_size 100 --ppo.minibatch_size 50 --train.env_steps 100 "
+                   "--episodes 1 --quiet --out t.h5",
+               dir.path())
                .exit_code == 0;
   }();
   return works;
