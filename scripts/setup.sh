@@ -8,6 +8,14 @@ packages=(
   libeigen3-dev libboost-dev libboost-program-options-dev
   libhdf5-dev hdf5-tools libtbb-dev libgtest-dev libdnnl-dev
   python3 python3-h5py python3-pandas python3-matplotlib
+  # serve: Beast is part of libboost-dev; JSON; the page's browser test
+  nlohmann-json3-dev chromium
+  # the Python module and its PyTorch example; episode videos
+  python3-dev python3-numpy python3-pybind11 pybind11-dev python3-torch python3-pil ffmpeg
+  # cities from OpenStreetMap
+  libosmium2-dev osmium-tool
+  # the Slurm test: a one-node cluster on localhost
+  slurm-wlm munge
 )
 
 missing=()
