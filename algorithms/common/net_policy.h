@@ -6,10 +6,9 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
 
+#include "algorithms/common/action_choice.h"
 #include "algorithms/common/policy_value_net.h"
-#include "core/nn/categorical.h"
 #include "core/policy.h"
 
 namespace uavmarl {
@@ -22,11 +21,8 @@ class NetPolicy final : public Policy {
 
  private:
   std::unique_ptr<PolicyValueNet> net_;
-  nn::Categorical<float> distribution_;
-  std::vector<int> chosen_;
-  bool stochastic_;
+  ActionChoice choice_;
   uint64_t stream_tag_;
-  Rng rng_;
 };
 
 }  // namespace uavmarl

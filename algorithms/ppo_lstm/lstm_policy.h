@@ -4,11 +4,8 @@
 // Each UAV carries its own state: decentralised execution with one shared policy.
 #pragma once
 
-#include <vector>
-
+#include "algorithms/common/action_choice.h"
 #include "algorithms/ppo_lstm/lstm_actor_critic.h"
-#include "core/env/rng.h"
-#include "core/nn/categorical.h"
 #include "core/policy.h"
 
 namespace uavmarl {
@@ -24,10 +21,7 @@ class LstmPolicy final : public Policy {
   nn::Lstm<float> lstm_;
   nn::Dense<float> logits_;
   nn::Matrix<float> h_, c_;  // cell_size x fleet: each UAV's state
-  nn::Categorical<float> distribution_;
-  std::vector<int> chosen_;
-  bool stochastic_;
-  Rng rng_;
+  ActionChoice choice_;
 };
 
 }  // namespace uavmarl
