@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "algorithms/common/step_end.h"
 #include "core/env/vec_env_state.h"
 #include "core/error.h"
 #include "core/io/array.h"
@@ -56,26 +57,27 @@ void FragmentActor::sample(const WeightBroadcast& weights, RolloutFragment& frag
 void FragmentActor::record_step(int t, RolloutFragment& fragment) {
   const int fleet = envs_.fleet_size();
   const int obs_size = envs_.observation_size();
-  for (int e = 0; e < envs_.num_envs(); ++e) {
-    const bool terminated = envs_.terminated()[e];
-    const bool truncated = envs_.truncated()[e];
-    if (terminated || truncated) fragment.episodes.push_back(envs_.finished_metrics(e));
+  for_each_step_end(envs_, fragment.episodes, [&](int e, Successor successor) {
     for (int i = 0; i < fleet; ++i) {
       const int a = e * fleet + i;
       const size_t k = static_cast<size_t>(a) * fragment.steps + t;
       fragment.rewards[k] = envs_.rewards()[a];
-      fragment.terminated[k] = terminated;
-      fragment.episode_end[k] = terminated || truncated;
-      if (terminated) {
-        fragment.next_ref[k] = RolloutFragment::kNoBootstrap;
-      } else if (truncated) {  // time-out: bootstrap from the final observation
-        fragment.next_ref[k] =
-            fragment.add_extra(&envs_.final_observations()[size_t(a) * obs_size]);
-      } else {
-        fragment.next_ref[k] = static_cast<int>(k) + 1;  // the next step (or the bootstrap)
+      fragment.terminated[k] = successor == Successor::kNone;
+      fragment.episode_end[k] = successor != Successor::kNextObservation;
+      switch (successor) {
+        case Successor::kNone:
+          fragment.next_ref[k] = RolloutFragment::kNoBootstrap;
+          break;
+        case Successor::kFinalObservation:
+          fragment.next_ref[k] =
+              fragment.add_extra(&envs_.final_observations()[size_t(a) * obs_size]);
+          break;
+        case Successor::kNextObservation:  // the next step (or the bootstrap after the last)
+          fragment.next_ref[k] = static_cast<int>(k) + 1;
+          break;
       }
     }
-  }
+  });
 }
 
 void FragmentActor::save(h5::Location group) const {

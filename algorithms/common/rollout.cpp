@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "algorithms/common/gae.h"
+#include "algorithms/common/step_end.h"
 
 namespace uavmarl {
 
@@ -29,7 +30,7 @@ Rollout::Rollout(int agents, int fragment, int observation_size, bool centralise
   env_actions_.resize(agents_);
 }
 
-void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats,
+void Rollout::collect(VecEnv& envs, RolloutModel& model, Rng& rng, IterationStats& stats,
                       const ValueNormalizer* value_norm) {
   const int fleet = envs.fleet_size();
   // The network's inputs: buffers sized once by the VecEnv, rewritten by every step.
@@ -40,7 +41,7 @@ void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStat
   const auto value = [&](float raw) { return value_norm ? value_norm->denormalize(raw) : raw; };
   for (int t = 0; t < fragment_; ++t) {
     const nn::ConstMatrixMap<float> obs(inputs, obs_size_, agents_);
-    const PolicyValue out = net.forward(obs);
+    const PolicyValue out = model.step(obs);
     acting_.set_logits(out.logits);
     acting_.sample(rng, step_actions_);
     for (int a = 0; a < agents_; ++a) {
@@ -55,28 +56,29 @@ void Rollout::collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStat
       env_actions_[a] = static_cast<int8_t>(step_actions_[a]);
     }
     envs.step(env_actions_);
-    for (int e = 0; e < envs.num_envs(); ++e) {
-      const bool ended = envs.terminated()[e] || envs.truncated()[e];
-      if (ended) stats.episodes.push_back(envs.finished_metrics(e));
-      if (envs.truncated()[e]) {  // time-out: bootstrap from the final observation
+    for_each_step_end(envs, stats.episodes, [&](int e, Successor successor) {
+      if (successor == Successor::kFinalObservation) {
         const nn::ConstMatrixMap<float> final_obs(
             final_inputs + static_cast<size_t>(e) * fleet * obs_size_, obs_size_, fleet);
-        const auto final_values = net.forward_values(final_obs);
+        const auto final_values = model.bootstrap_values(final_obs, e * fleet);
         for (int i = 0; i < fleet; ++i) {
           next_values_[index(e * fleet + i, t)] = value(final_values(0, i));
         }
       }
+      const bool ended = successor != Successor::kNextObservation;
       for (int i = 0; i < fleet; ++i) {
-        const size_t k = index(e * fleet + i, t);
-        rewards_[k] = envs.rewards()[e * fleet + i];
+        const int a = e * fleet + i;
+        const size_t k = index(a, t);
+        rewards_[k] = envs.rewards()[a];
         episode_end_[k] = ended;
-        if (envs.terminated()[e]) next_values_[k] = 0.0f;
+        if (successor == Successor::kNone) next_values_[k] = 0.0f;
+        if (ended) model.end_episode(a);
       }
-    }
+    });
   }
   // The fragment's last step, cut mid-episode: bootstrap from the current observation.
   const nn::ConstMatrixMap<float> obs(inputs, obs_size_, agents_);
-  const auto values = net.forward_values(obs);
+  const auto values = model.bootstrap_values(obs, 0);
   for (int a = 0; a < agents_; ++a) {
     const size_t k = index(a, fragment_ - 1);
     if (!episode_end_[k]) next_values_[k] = value(values(0, a));

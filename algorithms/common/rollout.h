@@ -1,8 +1,10 @@
-// The synchronous samplers' rollout (PPO, A2C; algorithms/README.md "Shared"): FRAGMENT steps of
-// every agent of a VecEnv with the current policy, one shared by all UAVs, then GAE per
-// agent. The critic's value of the state after each step gives the bootstrap: of the final
-// observation where the episode was truncated (time-out), 0 where it terminated, of the
-// next observation otherwise, the fragment's last step (cut mid-episode) included.
+// The synchronous samplers' rollout (PPO, A2C, MAPPO and ppo-lstm; algorithms/README.md
+// "Shared"): FRAGMENT steps of every agent of a VecEnv with the current policy, one shared
+// by all UAVs, then GAE per agent. The critic's value of the state after each step gives
+// the bootstrap, by the rule of step_end.h: of the final observation where the episode was
+// truncated (time-out), 0 where it terminated, of the next observation otherwise, the
+// fragment's last step (cut mid-episode) included. The policy is a RolloutModel
+// (rollout_model.h), so a recurrent policy's states advance and reset with the samples.
 //
 // Samples are agent-major, (agent a, step t) at a * fragment + t, so each agent's steps are
 // contiguous for GAE and the observations form one observation_size x samples column-major
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "algorithms/common/policy_value_net.h"
+#include "algorithms/common/rollout_model.h"
 #include "algorithms/common/value_normalizer.h"
 #include "core/algorithm.h"
 #include "core/env/vec_env.h"
@@ -36,8 +39,14 @@ class Rollout {
   // Steps ENVS FRAGMENT times with NET's policy, drawing every agent's action from RNG in
   // agent order at each step; adds the finished episodes and the steps taken to STATS.
   // VALUE_NORM, when not null, de-normalises the critic's outputs.
-  void collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats,
+  void collect(VecEnv& envs, RolloutModel& model, Rng& rng, IterationStats& stats,
                const ValueNormalizer* value_norm = nullptr);
+  // The same with a feed-forward network.
+  void collect(VecEnv& envs, PolicyValueNet& net, Rng& rng, IterationStats& stats,
+               const ValueNormalizer* value_norm = nullptr) {
+    FeedForwardModel model(net);
+    collect(envs, model, rng, stats, value_norm);
+  }
   // advantages() and value_targets() from the rewards and values (compute_gae).
   void compute_gae(double gamma, double lambda);
   // (A - mean) / max(1e-4, std) over the batch (PPO).

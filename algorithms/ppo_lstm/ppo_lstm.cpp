@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "algorithms/common/gae.h"
 #include "algorithms/ppo/ppo_loss.h"
 #include "algorithms/ppo_lstm/lstm_policy.h"
 #include "core/env/vec_env_state.h"
@@ -55,6 +54,7 @@ PpoLstm::PpoLstm(const TrainContext& context)
       adam_(net_.params),
       envs_(context.env, context.scenario, train_.envs(), derive_seed(context.seed, kEnvStream)),
       kl_coeff_(config_.ppo.kl_coeff),
+      rollout_(0, 0, 0),
       chunker_(0, 0, 1) {
   const PpoConfig& ppo = config_.ppo;
   check_shaping_gamma(context.env, ppo.gamma, "ppo_lstm.gamma");
@@ -73,16 +73,7 @@ PpoLstm::PpoLstm(const TrainContext& context)
   // At least agents x ceil(fragment / max_seq_len) >= minibatch / max_seq_len chunks.
   chunks_per_minibatch_ = std::max(1, ppo.minibatch_size / config_.max_seq_len);
   const auto n = static_cast<size_t>(samples_);
-  obs_.resize(n * obs_size_);
-  actions_.resize(n);
-  logp_.resize(n);
-  old_logits_.resize(n * kActionCount);
-  values_.resize(n);
-  next_values_.resize(n);
-  rewards_.resize(n);
-  episode_end_.resize(n);
-  advantages_.resize(n);
-  targets_.resize(n);
+  rollout_ = Rollout(agents_, fragment_, obs_size_);
   chunker_ = SequenceChunker(agents_, fragment_, config_.max_seq_len);
   chunk_h0_.setZero(cell_, chunker_.capacity());
   chunk_c0_.setZero(cell_, chunker_.capacity());
@@ -90,8 +81,6 @@ PpoLstm::PpoLstm(const TrainContext& context)
   c_.setZero(cell_, agents_);
   probe_h_.setZero(cell_, agents_);
   probe_c_.setZero(cell_, agents_);
-  step_actions_.resize(agents_);
-  env_actions_.resize(agents_);
   order_.resize(n);
   batch_.resize(obs_size_, cell_, config_.max_seq_len, chunks_per_minibatch_);
   envs_.reset();
@@ -121,84 +110,45 @@ std::span<const float> PpoLstm::chunk_c0(int k) const {
 }
 
 void PpoLstm::sample(IterationStats& stats) {
-  const int fleet = envs_.fleet_size();
   chunker_.begin_rollout();
-  for (int t = 0; t < fragment_; ++t) {
-    for (int a = 0; a < agents_; ++a) {
-      const int chunk = chunker_.add_step(a);
-      if (chunk < 0) continue;
-      chunk_h0_.col(chunk) = h_.col(a);  // the state this step starts from
-      chunk_c0_.col(chunk) = c_.col(a);
-    }
-    const nn::ConstMatrixMap<float> obs(envs_.observations().data(), obs_size_, agents_);
-    net_.lstm.step(net_.trunk.forward(obs), h_, c_, h_, c_);
-    const auto logits = net_.logits.forward(h_);
-    acting_.set_logits(logits);
-    acting_.sample(rng_, step_actions_);
-    const auto values = net_.value.forward(h_);
-    for (int a = 0; a < agents_; ++a) {
-      const size_t k = sample_index(a, t);
-      std::memcpy(&obs_[k * obs_size_], obs.col(a).data(), sizeof(float) * obs_size_);
-      std::memcpy(&old_logits_[k * kActionCount], logits.col(a).data(),
-                  sizeof(float) * kActionCount);
-      actions_[k] = step_actions_[a];
-      logp_[k] = acting_.log_probs()(step_actions_[a], a);
-      values_[k] = values(0, a);
-      if (t > 0 && !episode_end_[k - 1]) next_values_[k - 1] = values(0, a);
-      env_actions_[a] = static_cast<int8_t>(step_actions_[a]);
-    }
-    envs_.step(env_actions_);
-    for (int e = 0; e < envs_.num_envs(); ++e) {
-      const bool ended = envs_.terminated()[e] || envs_.truncated()[e];
-      if (ended) stats.episodes.push_back(envs_.finished_metrics(e));
-      if (envs_.truncated()[e]) {  // time-out: bootstrap from the final observation
-        const auto final_obs = envs_.final_observations().subspan(
-            static_cast<size_t>(e) * fleet * obs_size_, static_cast<size_t>(fleet) * obs_size_);
-        bootstrap_values(final_obs, e * fleet, fleet, t, false);
-      }
-      for (int i = 0; i < fleet; ++i) {
-        const int a = e * fleet + i;
-        const size_t k = sample_index(a, t);
-        rewards_[k] = envs_.rewards()[a];
-        episode_end_[k] = ended;
-        if (envs_.terminated()[e]) next_values_[k] = 0.0f;
-        if (!ended) continue;
-        chunker_.end_episode(a);  // each UAV starts its next episode from a zero state
-        h_.col(a).setZero();
-        c_.col(a).setZero();
-      }
-    }
-  }
-  // The fragment's last step, cut mid-episode: bootstrap from the current observation.
-  bootstrap_values(envs_.observations(), 0, agents_, fragment_ - 1, true);
-  stats.env_steps = static_cast<int64_t>(fragment_) * envs_.num_envs();
-  stats.agent_steps = samples_;
+  rollout_.collect(envs_, *this, rng_, stats);
 }
 
-// The critic's value of OBSERVATIONS (COUNT agents from FIRST_AGENT) with each agent's
-// state advanced through them, into next_values_ at STEP; h_ and c_ stay as they are.
-void PpoLstm::bootstrap_values(std::span<const float> observations, int first_agent, int count,
-                               int step, bool skip_finished) {
-  const nn::ConstMatrixMap<float> obs(observations.data(), obs_size_, count);
+// Every agent's step: the chunks that start here keep the state they start from, then
+// the states advance through OBS.
+PolicyValue PpoLstm::step(const nn::ConstMatrixRef<float>& obs) {
+  for (int a = 0; a < agents_; ++a) {
+    const int chunk = chunker_.add_step(a);
+    if (chunk < 0) continue;
+    chunk_h0_.col(chunk) = h_.col(a);
+    chunk_c0_.col(chunk) = c_.col(a);
+  }
+  net_.lstm.step(net_.trunk.forward(obs), h_, c_, h_, c_);
+  const auto logits = net_.logits.forward(h_);
+  return {logits, net_.value.forward(h_)};
+}
+
+// The critic's value of OBS with each agent's state advanced through it into the probe
+// states; h_ and c_ stay as they are.
+nn::ConstMatrixMap<float> PpoLstm::bootstrap_values(const nn::ConstMatrixRef<float>& obs,
+                                                    int first_agent) {
+  const auto count = obs.cols();
   net_.lstm.step(net_.trunk.forward(obs), h_.middleCols(first_agent, count),
                  c_.middleCols(first_agent, count), probe_h_.leftCols(count),
                  probe_c_.leftCols(count));
-  const auto values = net_.value.forward(probe_h_.leftCols(count));
-  for (int i = 0; i < count; ++i) {
-    const size_t k = sample_index(first_agent + i, step);
-    if (skip_finished && episode_end_[k]) continue;
-    next_values_[k] = values(0, i);
-  }
+  return net_.value.forward(probe_h_.leftCols(count));
+}
+
+// Each UAV starts its next episode from a zero state, in a new chunk.
+void PpoLstm::end_episode(int agent) {
+  chunker_.end_episode(agent);
+  h_.col(agent).setZero();
+  c_.col(agent).setZero();
 }
 
 void PpoLstm::compute_advantages() {
-  for (int a = 0; a < agents_; ++a) {
-    const size_t first = sample_index(a, 0);
-    const auto span = [&](auto& v) { return std::span(v).subspan(first, fragment_); };
-    compute_gae(span(rewards_), span(values_), span(next_values_), span(episode_end_),
-                config_.ppo.gamma, config_.ppo.lambda, span(advantages_), span(targets_));
-  }
-  standardize_advantages(advantages_);
+  rollout_.compute_gae(config_.ppo.gamma, config_.ppo.lambda);
+  rollout_.standardize_advantages();
 }
 
 void PpoLstm::learn(IterationStats& stats) {
@@ -230,14 +180,18 @@ void PpoLstm::learn(IterationStats& stats) {
 void PpoLstm::learn_minibatch(std::span<const int> picked, RecurrentLossTerms& sums) {
   const auto chunks = chunker_.chunks();
   const int steps = config_.max_seq_len;
-  gather_padded<float>(chunks, picked, fragment_, steps, obs_size_, obs_.data(), batch_.obs.data());
-  gather_padded<float>(chunks, picked, fragment_, steps, kActionCount, old_logits_.data(),
+  const Rollout& r = rollout_;
+  gather_padded<float>(chunks, picked, fragment_, steps, obs_size_, r.observations().data(),
+                       batch_.obs.data());
+  gather_padded<float>(chunks, picked, fragment_, steps, kActionCount, r.logits().data(),
                        batch_.old_logits.data());
-  gather_padded<int>(chunks, picked, fragment_, steps, 1, actions_.data(), batch_.actions.data());
-  gather_padded<float>(chunks, picked, fragment_, steps, 1, logp_.data(), batch_.old_logp.data());
-  gather_padded<float>(chunks, picked, fragment_, steps, 1, advantages_.data(),
+  gather_padded<int>(chunks, picked, fragment_, steps, 1, r.actions().data(),
+                     batch_.actions.data());
+  gather_padded<float>(chunks, picked, fragment_, steps, 1, r.log_probs().data(),
+                       batch_.old_logp.data());
+  gather_padded<float>(chunks, picked, fragment_, steps, 1, r.advantages().data(),
                        batch_.advantages.data());
-  gather_padded<float>(chunks, picked, fragment_, steps, 1, targets_.data(),
+  gather_padded<float>(chunks, picked, fragment_, steps, 1, r.value_targets().data(),
                        batch_.value_targets.data());
   chunk_mask(chunks, picked, steps, batch_.mask);
   for (size_t s = 0; s < picked.size(); ++s) {

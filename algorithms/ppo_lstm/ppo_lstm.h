@@ -2,9 +2,10 @@
 // bootstrapping on truncation only, advantages standardised per batch, num_epochs passes,
 // KL coefficient adapted after each iteration) over a recurrent policy
 // (lstm_actor_critic.h). What the recurrence changes:
-//   * Sampling keeps a state (h, c) per agent (environment x UAV), zero at each of its
-//     episode starts, and advances it one step per action. The state every chunk starts
-//     from is stored with the rollout (sequence_chunks.h).
+//   * Sampling is the shared rollout (rollout.h) with this class as its RolloutModel: it
+//     keeps a state (h, c) per agent (environment x UAV), zero at each of its episode
+//     starts, and advances it one step per action. The state every chunk starts from is
+//     stored beside the rollout (sequence_chunks.h).
 //   * A value for bootstrapping (a truncated episode's final observation, the fragment's
 //     last observation) is the critic's on that observation with the state advanced
 //     through it from the agent's current state, without changing that state (RLlib's
@@ -26,6 +27,8 @@
 #include <memory>
 #include <vector>
 
+#include "algorithms/common/rollout.h"
+#include "algorithms/common/rollout_model.h"
 #include "algorithms/ppo_lstm/lstm_actor_critic.h"
 #include "algorithms/ppo_lstm/ppo_lstm_config.h"
 #include "algorithms/ppo_lstm/recurrent_ppo_loss.h"
@@ -37,7 +40,7 @@
 
 namespace uavmarl {
 
-class PpoLstm final : public Algorithm {
+class PpoLstm final : public Algorithm, private RolloutModel {
  public:
   explicit PpoLstm(const TrainContext& context);
 
@@ -64,21 +67,27 @@ class PpoLstm final : public Algorithm {
   std::span<const float> chunk_h0(int k) const;
   std::span<const float> chunk_c0(int k) const;
   // Agent-major rollout: sample (agent a, step t) at a * fragment + t.
-  std::span<const float> rollout_observations() const { return obs_; }
-  std::span<const float> rollout_logits() const { return old_logits_; }
-  std::span<const uint8_t> rollout_episode_end() const { return episode_end_; }
+  std::span<const float> rollout_observations() const {
+    return {rollout_.observations().data(), static_cast<size_t>(rollout_.observations().size())};
+  }
+  std::span<const float> rollout_logits() const {
+    return {rollout_.logits().data(), static_cast<size_t>(rollout_.logits().size())};
+  }
+  std::span<const uint8_t> rollout_episode_end() const { return rollout_.episode_end(); }
   const LstmActorCritic<float>& network() const { return net_; }
   const nn::Matrix<float>& sampler_h() const { return h_; }
   const nn::Matrix<float>& sampler_c() const { return c_; }
 
  private:
   void sample(IterationStats& stats);
-  void bootstrap_values(std::span<const float> observations, int first_agent, int count, int step,
-                        bool skip_finished);
+  // RolloutModel: the recurrent step, bootstrapping from probe states, and the reset.
+  PolicyValue step(const nn::ConstMatrixRef<float>& obs) override;
+  nn::ConstMatrixMap<float> bootstrap_values(const nn::ConstMatrixRef<float>& obs,
+                                             int first_agent) override;
+  void end_episode(int agent) override;
   void compute_advantages();
   void learn(IterationStats& stats);
   void learn_minibatch(std::span<const int> picked, RecurrentLossTerms& sums);
-  size_t sample_index(int agent, int t) const { return static_cast<size_t>(agent) * fragment_ + t; }
 
   PpoLstmConfig config_;
   TrainSettings train_;
@@ -94,25 +103,12 @@ class PpoLstm final : public Algorithm {
   int chunks_per_minibatch_ = 0;
   int64_t samples_ = 0;  // agents x fragment
 
-  // Rollout, agent-major.
-  std::vector<float> obs_;
-  std::vector<int> actions_;
-  std::vector<float> logp_;
-  std::vector<float> old_logits_;
-  std::vector<float> values_;
-  std::vector<float> next_values_;
-  std::vector<float> rewards_;
-  std::vector<uint8_t> episode_end_;
-  std::vector<float> advantages_;
-  std::vector<float> targets_;
+  Rollout rollout_;  // agent-major
   SequenceChunker chunker_;
   nn::Matrix<float> chunk_h0_, chunk_c0_;  // cell x (most chunks): column k is chunk k's start
   // Sampler state: column a is agent a's (h, c).
   nn::Matrix<float> h_, c_;
   nn::Matrix<float> probe_h_, probe_c_;  // bootstrapping steps that leave h_, c_ alone
-  std::vector<int> step_actions_;
-  std::vector<int8_t> env_actions_;
-  nn::Categorical<float> acting_;
   // Learning.
   std::vector<int> order_;  // chunk indices, reshuffled each epoch
   ChunkBatch<float> batch_;
