@@ -4,14 +4,14 @@
 
 #include "algorithms/common/actor_critic.h"
 #include "algorithms/common/net_policy.h"
-#include "core/env/vec_env_state.h"
+#include "core/checkpoint/vec_env_state.h"
 #include "core/io/array.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
-#include "core/nn/parameter_io.h"
+#include "core/checkpoint/parameter_io.h"
 #include "core/nn/precision.h"
 #include "core/registry.h"
-#include "core/train/rng_io.h"
+#include "core/checkpoint/rng_io.h"
 #include "core/train/shaping_gamma.h"
 
 namespace uavmarl {

@@ -5,7 +5,7 @@
 #include "algorithms/ppo/ppo_loss.h"  // adapt_kl_coeff
 #include "core/io/attribute.h"
 #include "core/io/group.h"
-#include "core/nn/parameter_io.h"
+#include "core/checkpoint/parameter_io.h"
 #include "core/registry.h"
 
 namespace uavmarl {

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/categorical.h"
 
 namespace uavmarl {

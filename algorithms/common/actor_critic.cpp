@@ -1,7 +1,7 @@
 #include "algorithms/common/actor_critic.h"
 
 #include "core/env/env.h"
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 
 namespace uavmarl {
 

@@ -10,7 +10,7 @@
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
-#include "core/nn/parameter_io.h"
+#include "core/checkpoint/parameter_io.h"
 #include "core/registry.h"
 #include "core/train/shaping_gamma.h"
 

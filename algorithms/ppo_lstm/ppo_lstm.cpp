@@ -6,15 +6,15 @@
 
 #include "algorithms/ppo/ppo_loss.h"
 #include "algorithms/ppo_lstm/lstm_policy.h"
-#include "core/env/vec_env_state.h"
+#include "core/checkpoint/vec_env_state.h"
 #include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
-#include "core/nn/parameter_io.h"
+#include "core/checkpoint/parameter_io.h"
 #include "core/registry.h"
-#include "core/train/rng_io.h"
+#include "core/checkpoint/rng_io.h"
 #include "core/train/shaping_gamma.h"
 
 namespace uavmarl {

@@ -8,7 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include "core/env/env.h"
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/adam.h"
 #include "core/nn/categorical.h"
 #include "core/nn/gemm.h"

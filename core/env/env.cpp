@@ -19,13 +19,13 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
   comm_range_cells_sq_ = range_cells * range_cells;
   const auto clinics = scenario_->clinics().size();
   const auto cells = static_cast<size_t>(scenario_->width()) * scenario_->height();
-  uavs_.resize(fleet_size_);
-  tasks_.reserve(config_.max_active);
-  inventory_.resize(clinics);
-  restock_open_.resize(clinics);
+  state_.uavs.resize(fleet_size_);
+  state_.tasks.reserve(config_.max_active);
+  state_.inventory.resize(clinics);
+  state_.restock_open.resize(clinics);
   waiting_patients_.resize(clinics);
   pending_by_depot_.resize(scenario_->depots().size());
-  known_.resize(static_cast<size_t>(fleet_size_) * fleet_size_);
+  state_.known.resize(static_cast<size_t>(fleet_size_) * fleet_size_);
   rewards_.resize(fleet_size_);
   step_rows_.resize(static_cast<size_t>(fleet_size_) * kRewardRowCount);
   potential_before_.resize(fleet_size_);
@@ -51,15 +51,15 @@ int Env::observation_size(const EnvConfig& config) {
 }
 
 void Env::reset(uint64_t seed) {
-  rng_.reseed(seed);
-  t_ = 0;
-  next_task_id_ = 0;
-  last_ = StepResult{};
-  metrics_ = EpisodeMetrics{};
-  metrics_.seed = seed;
+  state_.rng.reseed(seed);
+  state_.step = 0;
+  state_.next_task_id = 0;
+  state_.last = StepResult{};
+  state_.metrics = EpisodeMetrics{};
+  state_.metrics.seed = seed;
   const int depots = static_cast<int>(scenario_->depots().size());
   for (int i = 0; i < fleet_size_; ++i) {
-    Uav& uav = uavs_[i];
+    Uav& uav = state_.uavs[i];
     uav.cell = scenario_->depot_cell(i % depots);  // home: depot i mod |D|
     uav.payload = config_.payload_max;
     uav.battery_wh = config_.battery_wh;
@@ -69,24 +69,26 @@ void Env::reset(uint64_t seed) {
     uav.last_move = kStay;
     set_grounded_if_empty(uav);
   }
-  tasks_.clear();
-  std::fill(inventory_.begin(), inventory_.end(), config_.inventory0);
-  std::fill(restock_open_.begin(), restock_open_.end(), 0);
+  state_.tasks.clear();
+  std::fill(state_.inventory.begin(), state_.inventory.end(), config_.inventory0);
+  std::fill(state_.restock_open.begin(), state_.restock_open.end(), 0);
   // At reset every UAV knows every position.
   for (int i = 0; i < fleet_size_; ++i) {
-    for (int j = 0; j < fleet_size_; ++j) known_[i * fleet_size_ + j] = {uavs_[j].cell, 0};
+    for (int j = 0; j < fleet_size_; ++j)
+      state_.known[i * fleet_size_ + j] = {state_.uavs[j].cell, 0};
   }
   task_log_.clear();
 }
 
 StepResult Env::step(std::span<const int8_t> actions, std::span<float> rewards) {
-  if (last_.done()) throw std::logic_error("Env::step called after the episode ended; reset first");
+  if (state_.last.done())
+    throw std::logic_error("Env::step called after the episode ended; reset first");
   if (static_cast<int>(actions.size()) != fleet_size_ ||
       static_cast<int>(rewards.size()) != fleet_size_) {
     throw std::invalid_argument("Env::step: expected " + std::to_string(fleet_size_) +
                                 " actions and rewards");
   }
-  ++t_;  // 1
+  ++state_.step;  // 1
   std::fill(rewards_.begin(), rewards_.end(), 0.0);
   std::fill(step_rows_.begin(), step_rows_.end(), 0.0);
   const bool potential_shaping = config_.reward.shaping == Shaping::kPotential;
@@ -101,40 +103,42 @@ StepResult Env::step(std::span<const int8_t> actions, std::span<float> rewards) 
   arrive();                            // 6
   communicate();                       // 7
   count_pending_by_depot();            // 8: pending after this step's arrival
-  last_ = check_end();                 // termination decides Phi(s') = 0
+  state_.last = check_end();           // termination decides Phi(s') = 0
   if (potential_shaping) {
-    add_potential_shaping(last_.terminated);
+    add_potential_shaping(state_.last.terminated);
   } else {
     add_proximity_rewards();
   }
-  metrics_.steps = t_;
-  metrics_.mission_time_s += config_.step_s() + (serviced ? config_.service_s : 0.0);
+  state_.metrics.steps = state_.step;
+  state_.metrics.mission_time_s += config_.step_s() + (serviced ? config_.service_s : 0.0);
   for (int i = 0; i < fleet_size_; ++i) {
     rewards[i] = static_cast<float>(rewards_[i]);
-    metrics_.episode_return += rewards_[i];
+    state_.metrics.episode_return += rewards_[i];
   }
   finish_step_metrics();
-  if (last_.done()) {
-    metrics_.success = last_.success;
-    metrics_.terminated = last_.terminated;
-    metrics_.truncated = last_.truncated;
-    metrics_.active_at_end = static_cast<int>(tasks_.size());
-    metrics_.delivered_per_uav_min = uavs_.front().delivered;
-    metrics_.delivered_per_uav_max = uavs_.front().delivered;
-    for (const Uav& uav : uavs_) {
-      metrics_.delivered_per_uav_min = std::min(metrics_.delivered_per_uav_min, uav.delivered);
-      metrics_.delivered_per_uav_max = std::max(metrics_.delivered_per_uav_max, uav.delivered);
+  if (state_.last.done()) {
+    state_.metrics.success = state_.last.success;
+    state_.metrics.terminated = state_.last.terminated;
+    state_.metrics.truncated = state_.last.truncated;
+    state_.metrics.active_at_end = static_cast<int>(state_.tasks.size());
+    state_.metrics.delivered_per_uav_min = state_.uavs.front().delivered;
+    state_.metrics.delivered_per_uav_max = state_.uavs.front().delivered;
+    for (const Uav& uav : state_.uavs) {
+      state_.metrics.delivered_per_uav_min =
+          std::min(state_.metrics.delivered_per_uav_min, uav.delivered);
+      state_.metrics.delivered_per_uav_max =
+          std::max(state_.metrics.delivered_per_uav_max, uav.delivered);
     }
   }
-  return last_;
+  return state_.last;
 }
 
 void Env::finish_step_metrics() {
   const double* row = step_rows_.data();
   for (int i = 0; i < fleet_size_; ++i, row += kRewardRowCount) {
-    for (int k = 0; k < kRewardRowCount; ++k) metrics_.reward_by_row[k] += row[k];
-    metrics_.holding_steps += uavs_[i].task_id >= 0 ? 1 : 0;
-    metrics_.idle_steps += stayed_[i];
+    for (int k = 0; k < kRewardRowCount; ++k) state_.metrics.reward_by_row[k] += row[k];
+    state_.metrics.holding_steps += state_.uavs[i].task_id >= 0 ? 1 : 0;
+    state_.metrics.idle_steps += stayed_[i];
   }
 }
 
@@ -142,17 +146,17 @@ StepResult Env::check_end() {
   StepResult result;
   bool anyone_holds = false;
   bool all_grounded = true;
-  for (const Uav& uav : uavs_) {
+  for (const Uav& uav : state_.uavs) {
     anyone_holds |= uav.task_id >= 0;
     all_grounded &= uav.grounded;
   }
-  if (metrics_.delivered >= config_.tasks_to_complete && !anyone_holds) {
+  if (state_.metrics.delivered >= config_.tasks_to_complete && !anyone_holds) {
     result.terminated = true;
     result.success = true;
   } else if (all_grounded) {
     result.terminated = true;
   }
-  result.truncated = !result.terminated && t_ >= config_.max_steps;
+  result.truncated = !result.terminated && state_.step >= config_.max_steps;
   return result;
 }
 

@@ -12,9 +12,9 @@
 #include "core/env/env_config.h"
 #include "core/env/episode_metrics.h"
 #include "core/env/reward_rows.h"
-#include "core/env/rng.h"
 #include "core/env/scenario.h"
 #include "core/env/task.h"
+#include "core/random/rng.h"
 
 namespace uavmarl {
 
@@ -46,19 +46,49 @@ struct StepResult {
   bool done() const { return terminated || truncated; }
 };
 
-// Everything of an Env that carries from one step to the next (checkpoints, see
-// vec_env_state.h). Not here, because each step rebuilds it before reading it: the
-// per-step rewards, the service permutation, waiting patients, pending tasks per depot,
-// the stayed flags, the relay's union-find parents, and the observation scratch. The
-// conflict stamps are represented by `stamp` alone: a step only asks whether a cell's
-// stamp equals the new, larger one, which no older stamp does, so importing zeroes the
-// cell stamps and counts (an Env that lived past the saved step would otherwise hold
-// stamps the coming steps reuse). The task log (recording) is not simulation state.
+// The field lists of the state's parts: visit(name, field) for every field, in a fixed
+// order (S is the struct or const struct). The checkpoint codec
+// (core/checkpoint/vec_env_state.cpp) is driven by them, as by for_each_metric_field, so a
+// field listed here is saved and restored with no other list to keep in step; a
+// static_assert on each struct's size there catches a field added but not listed.
+template <typename S, typename Visit>
+void for_each_uav_field(S& u, Visit&& visit) {
+  visit("x", u.cell.x);
+  visit("y", u.cell.y);
+  visit("payload", u.payload);
+  visit("battery_wh", u.battery_wh);
+  visit("task_id", u.task_id);
+  visit("grounded", u.grounded);
+  visit("delivered", u.delivered);
+  visit("last_move", u.last_move);
+}
+template <typename S, typename Visit>
+void for_each_sighting_field(S& seen, Visit&& visit) {
+  visit("x", seen.cell.x);
+  visit("y", seen.cell.y);
+  visit("step", seen.step);
+}
+template <typename S, typename Visit>
+void for_each_step_result_field(S& last, Visit&& visit) {
+  visit("terminated", last.terminated);
+  visit("truncated", last.truncated);
+  visit("success", last.success);
+}
+
+// Everything of an Env that carries from one step to the next. Env keeps it in this one
+// struct, so export_state() and import_state() copy it whole, and checkpoints
+// (core/checkpoint/vec_env_state.h) write it field by field. Not here, because each step rebuilds
+// it before reading it: the per-step rewards, the service permutation, waiting patients, pending
+// tasks per depot, the stayed flags, the relay's union-find parents, and the observation scratch.
+// The conflict stamps are represented by `stamp` alone: a step only asks whether a cell's stamp
+// equals the new, larger one, which no older stamp does, so importing zeroes the cell stamps and
+// counts (an Env that lived past the saved step would otherwise hold stamps the coming steps
+// reuse). The task log (recording) is not simulation state.
 struct EnvState {
-  Rng::State rng{};
+  Rng rng;
   int step = 0;  // t
   int next_task_id = 0;
-  uint32_t stamp = 0;
+  uint32_t stamp = 0;  // conflict detection: grows every step, across episodes
   StepResult last;
   EpisodeMetrics metrics;
   std::vector<Uav> uavs;              // fleet_size
@@ -67,6 +97,14 @@ struct EnvState {
   std::vector<uint8_t> restock_open;  // per clinic
   std::vector<Sighting> known;        // fleet_size x fleet_size
 };
+
+// EnvState's scalar counters, listed like the structs above.
+template <typename S, typename Visit>
+void for_each_counter_field(S& state, Visit&& visit) {
+  visit("step", state.step);
+  visit("next_task_id", state.next_task_id);
+  visit("stamp", state.stamp);
+}
 
 class Env {
  public:
@@ -87,26 +125,26 @@ class Env {
   // State, for heuristic policies, recording and tests.
   const EnvConfig& config() const { return config_; }
   const Scenario& scenario() const { return *scenario_; }
-  int step_count() const { return t_; }
-  bool done() const { return last_.done(); }
-  const std::vector<Uav>& uavs() const { return uavs_; }
+  int step_count() const { return state_.step; }
+  bool done() const { return state_.last.done(); }
+  const std::vector<Uav>& uavs() const { return state_.uavs; }
   // Active tasks (pending or held), in creation order.
-  std::span<const Task> active_tasks() const { return {tasks_.data(), tasks_.size()}; }
+  std::span<const Task> active_tasks() const { return {state_.tasks.data(), state_.tasks.size()}; }
   const Task* find_task(int id) const {
-    for (const Task& task : tasks_) {
+    for (const Task& task : state_.tasks) {
       if (task.id == id) return &task;
     }
     return nullptr;
   }
-  double inventory(int clinic) const { return inventory_[clinic]; }
+  double inventory(int clinic) const { return state_.inventory[clinic]; }
   const Sighting& sighting(int observer, int other) const {
-    return known_[observer * fleet_size_ + other];
+    return state_.known[observer * fleet_size_ + other];
   }
-  const EpisodeMetrics& metrics() const { return metrics_; }
+  const EpisodeMetrics& metrics() const { return state_.metrics; }
   // The last step's reward of every UAV split by row, fleet_size x kRewardRowCount,
   // row-major; a UAV's rows add up to its reward.
   std::span<const double> step_reward_rows() const { return step_rows_; }
-  const Rng& rng() const { return rng_; }
+  const Rng& rng() const { return state_.rng; }
 
   // Checkpoints: the whole state between steps, and its restoration into an Env built
   // with the same config and scenario; stepping it then gives what the exported Env
@@ -122,8 +160,8 @@ class Env {
   const std::vector<TaskRecord>& task_log() const { return task_log_; }
 
   // Test hooks: place the world in a chosen state between steps.
-  Uav& mutable_uav(int i) { return uavs_[i]; }
-  void set_inventory(int clinic, double units) { inventory_[clinic] = units; }
+  Uav& mutable_uav(int i) { return state_.uavs[i]; }
+  void set_inventory(int clinic, double units) { state_.inventory[clinic] = units; }
   // Adds a pending task now (returns its id, or -1 when max_active tasks are active).
   int inject_task(int clinic, Urgency urgency, bool restock = false);
 
@@ -182,25 +220,17 @@ class Env {
   int obs_size_ = 0;
   double comm_range_cells_sq_ = 0.0;
 
-  Rng rng_;
-  int t_ = 0;
-  int next_task_id_ = 0;
-  StepResult last_;
-  EpisodeMetrics metrics_;
-  std::vector<Uav> uavs_;
-  std::vector<Task> tasks_;  // capacity max_active
-  std::vector<double> inventory_;
-  std::vector<uint8_t> restock_open_;
+  // What carries from step to step, in one struct: export_state() and import_state()
+  // copy it whole. Its tasks keep a capacity of max_active.
+  EnvState state_;
   std::vector<int> pending_by_depot_;
-  std::vector<Sighting> known_;           // fleet_size x fleet_size
   std::vector<double> rewards_;           // this step, per UAV
   std::vector<double> step_rows_;         // this step, per UAV and reward row
   std::vector<double> potential_before_;  // Phi_i at the start of this step (potential shaping)
   std::vector<int> permutation_;
   std::vector<int> waiting_patients_;
-  std::vector<uint32_t> cell_stamp_;  // conflict detection: stamp_ of the last visit
+  std::vector<uint32_t> cell_stamp_;  // conflict detection: state_.stamp of the last visit
   std::vector<int> cell_count_;
-  uint32_t stamp_ = 0;                       // grows every step, across episodes
   std::vector<int> component_;               // relay: union-find parents
   std::vector<uint8_t> stayed_;              // this step: the UAV's effective action was stay
   mutable std::vector<uint64_t> sort_keys_;  // observation scratch

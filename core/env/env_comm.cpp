@@ -19,19 +19,19 @@ int find_root(std::vector<int>& parent, int i) {
 void Env::communicate() {
   const int n = fleet_size_;
   for (int i = 0; i < n; ++i) {
-    known_[i * n + i] = {uavs_[i].cell, t_};
+    state_.known[i * n + i] = {state_.uavs[i].cell, state_.step};
     component_[i] = i;
   }
   for (int i = 0; i < n; ++i) {
-    const Cell a = uavs_[i].cell;
+    const Cell a = state_.uavs[i].cell;
     for (int j = i + 1; j < n; ++j) {
-      const Cell b = uavs_[j].cell;
+      const Cell b = state_.uavs[j].cell;
       const int dx = a.x - b.x;
       const int dy = a.y - b.y;
       if (dx * dx + dy * dy > comm_range_cells_sq_) continue;
-      ++metrics_.comm_contacts;
-      known_[i * n + j] = {b, t_};
-      known_[j * n + i] = {a, t_};
+      ++state_.metrics.comm_contacts;
+      state_.known[i * n + j] = {b, state_.step};
+      state_.known[j * n + i] = {a, state_.step};
       if (config_.comm_relay) component_[find_root(component_, i)] = find_root(component_, j);
     }
   }
@@ -47,12 +47,12 @@ void Env::relay_knowledge() {
       const Sighting* freshest = nullptr;
       for (int m = 0; m < n; ++m) {
         if (component_[m] != root) continue;
-        const Sighting& s = known_[m * n + k];
+        const Sighting& s = state_.known[m * n + k];
         if (freshest == nullptr || s.step > freshest->step) freshest = &s;
       }
       const Sighting best = *freshest;
       for (int m = 0; m < n; ++m) {
-        if (component_[m] == root) known_[m * n + k] = best;
+        if (component_[m] == root) state_.known[m * n + k] = best;
       }
     }
   }

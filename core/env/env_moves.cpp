@@ -17,7 +17,7 @@ constexpr int kOpposite[kActionCount] = {kStay, kSouth, kNorth, kWest, kEast};
 
 void Env::count_pending_by_depot() {
   std::fill(pending_by_depot_.begin(), pending_by_depot_.end(), 0);
-  for (const Task& task : tasks_) {
+  for (const Task& task : state_.tasks) {
     if (task.holder < 0) ++pending_by_depot_[task.source_depot];
   }
 }
@@ -38,7 +38,7 @@ void Env::move_uavs(std::span<const int8_t> actions) {
   const RewardConfig& r = config_.reward;
   const double half_payload = config_.payload_max / 2.0;
   for (int i = 0; i < fleet_size_; ++i) {
-    Uav& uav = uavs_[i];
+    Uav& uav = state_.uavs[i];
     const int action = actions[i];
     if (action < 0 || action >= kActionCount) {
       throw std::invalid_argument("Env::step: action " + std::to_string(action) + " of UAV " +
@@ -55,7 +55,7 @@ void Env::move_uavs(std::span<const int8_t> actions) {
       uav.last_move = kStay;
       continue;
     }
-    metrics_.undo_moves += uav.last_move == kOpposite[action] ? 1 : 0;
+    state_.metrics.undo_moves += uav.last_move == kOpposite[action] ? 1 : 0;
     uav.last_move = action;
     const Cell before = uav.cell;
     int distance_before = -1;
@@ -70,8 +70,8 @@ void Env::move_uavs(std::span<const int8_t> actions) {
     }
     uav.cell = next;
     uav.battery_wh -= config_.move_wh;
-    metrics_.energy_wh += config_.move_wh;
-    metrics_.distance_km += config_.cell_m / 1000.0;
+    state_.metrics.energy_wh += config_.move_wh;
+    state_.metrics.distance_km += config_.cell_m / 1000.0;
     pay(i, RewardRow::kMoveCost, r.move_cost);
     // Branch-free: under a random policy whether a move gets closer is a coin toss, and
     // a mispredicted branch here cost more than the arithmetic. Under potential shaping
@@ -87,17 +87,17 @@ void Env::move_uavs(std::span<const int8_t> actions) {
     set_grounded_if_empty(uav);
   }
   // Conflicts: every cell holding two or more UAVs after the moves, once per step.
-  if (++stamp_ == 0) {  // wrapped: forget every old stamp
+  if (++state_.stamp == 0) {  // wrapped: forget every old stamp
     std::fill(cell_stamp_.begin(), cell_stamp_.end(), 0);
-    stamp_ = 1;
+    state_.stamp = 1;
   }
-  for (const Uav& uav : uavs_) {
+  for (const Uav& uav : state_.uavs) {
     const int cell = scenario_->cell_index(uav.cell);
-    if (cell_stamp_[cell] != stamp_) {
-      cell_stamp_[cell] = stamp_;
+    if (cell_stamp_[cell] != state_.stamp) {
+      cell_stamp_[cell] = state_.stamp;
       cell_count_[cell] = 1;
     } else if (++cell_count_[cell] == 2) {
-      ++metrics_.conflicts;
+      ++state_.metrics.conflicts;
     }
   }
 }

@@ -13,8 +13,8 @@ namespace uavmarl {
 void Env::add_proximity_rewards() {
   const RewardConfig& r = config_.reward;
   for (int i = 0; i < fleet_size_; ++i) {
-    if (uavs_[i].task_id >= 0) continue;
-    const int d = nearest_pending_source_distance(uavs_[i].cell);
+    if (state_.uavs[i].task_id >= 0) continue;
+    const int d = nearest_pending_source_distance(state_.uavs[i].cell);
     if (d < 0) continue;
     const double closeness = 1.0 - static_cast<double>(d) / r.proximity_cells;
     if (closeness > 0) pay(i, RewardRow::kProximity, r.proximity * closeness);
@@ -25,7 +25,7 @@ void Env::add_proximity_rewards() {
 // max(0, 1 - d_i / proximity_cells), d_i the distance of "distance reduction": to the held
 // task's clinic, else to the nearest pending source (Phi_i = 0 when there is none).
 double Env::potential(int i) const {
-  const Uav& uav = uavs_[i];
+  const Uav& uav = state_.uavs[i];
   const RewardConfig& r = config_.reward;
   if (const Task* task = uav.task_id >= 0 ? find_task(uav.task_id) : nullptr) {
     const int d = manhattan(uav.cell, scenario_->clinic_cell(task->target_clinic));

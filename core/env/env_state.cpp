@@ -34,21 +34,8 @@ void check_cell(const std::string& what, Cell cell, const Scenario& scenario) {
 
 }  // namespace
 
-EnvState Env::export_state() const {
-  EnvState state;
-  state.rng = rng_.state();
-  state.step = t_;
-  state.next_task_id = next_task_id_;
-  state.stamp = stamp_;
-  state.last = last_;
-  state.metrics = metrics_;
-  state.uavs = uavs_;
-  state.tasks.assign(tasks_.begin(), tasks_.end());
-  state.inventory = inventory_;
-  state.restock_open = restock_open_;
-  state.known = known_;
-  return state;
-}
+// The state is one struct, so exporting is a copy (it allocates: checkpoints only).
+EnvState Env::export_state() const { return state_; }
 
 void Env::check_state(const EnvState& state) const {
   // Every index the step uses to address a buffer is checked, so a damaged checkpoint
@@ -56,15 +43,16 @@ void Env::check_state(const EnvState& state) const {
   const auto fleet = static_cast<size_t>(fleet_size_);
   check_size("uavs", state.uavs.size(), fleet);
   check_size("known", state.known.size(), fleet * fleet);
-  check_size("inventory", state.inventory.size(), inventory_.size());
-  check_size("restock_open", state.restock_open.size(), restock_open_.size());
+  check_size("inventory", state.inventory.size(), state_.inventory.size());
+  check_size("restock_open", state.restock_open.size(), state_.restock_open.size());
   if (state.tasks.size() > static_cast<size_t>(config_.max_active)) {
     reject("tasks has " + std::to_string(state.tasks.size()) + " entries, more than max_active " +
            std::to_string(config_.max_active));
   }
   check_range("step", state.step, 0, int64_t{config_.max_steps} + 1);
   check_range("next_task_id", state.next_task_id, 0, int64_t{1} << 31);
-  if (std::all_of(state.rng.begin(), state.rng.end(), [](uint64_t w) { return w == 0; })) {
+  if (std::all_of(state.rng.state().begin(), state.rng.state().end(),
+                  [](uint64_t w) { return w == 0; })) {
     reject("the RNG state is all zeros, which xoshiro256** never reaches");
   }
   for (size_t i = 0; i < fleet; ++i) {
@@ -85,7 +73,7 @@ void Env::check_state(const EnvState& state) const {
     check_range(name + " source_depot", task.source_depot, 0,
                 static_cast<int64_t>(scenario_->depots().size()));
     check_range(name + " target_clinic", task.target_clinic, 0,
-                static_cast<int64_t>(inventory_.size()));
+                static_cast<int64_t>(state_.inventory.size()));
     check_range(name + " urgency", static_cast<int>(task.urgency), 0, kUrgencyCount);
     check_range(name + " holder", task.holder, -1, fleet_size_);
   }
@@ -94,27 +82,19 @@ void Env::check_state(const EnvState& state) const {
 void Env::import_state(const EnvState& state) {
   check_state(state);
 
-  rng_.set_state(state.rng);
-  t_ = state.step;
-  next_task_id_ = state.next_task_id;
-  stamp_ = state.stamp;
+  // Member-wise copy: each vector's assignment reuses its storage when it is large enough,
+  // so the tasks stay within the capacity of max_active reserved in the constructor.
+  state_ = state;
   std::fill(cell_stamp_.begin(), cell_stamp_.end(), 0);
   std::fill(cell_count_.begin(), cell_count_.end(), 0);
-  last_ = state.last;
-  metrics_ = state.metrics;
-  uavs_ = state.uavs;
-  tasks_.assign(state.tasks.begin(), state.tasks.end());  // within the reserved capacity
-  inventory_ = state.inventory;
-  restock_open_ = state.restock_open;
-  known_ = state.known;
   count_pending_by_depot();
   // A recording Env indexes its log by task id: give it a row per id so far, filled for
   // the active tasks (what earlier tasks did is not part of the state).
   task_log_.clear();
   if (record_tasks_) {
-    task_log_.resize(next_task_id_);
-    for (int id = 0; id < next_task_id_; ++id) task_log_[id].id = id;
-    for (const Task& task : tasks_) {
+    task_log_.resize(state_.next_task_id);
+    for (int id = 0; id < state_.next_task_id; ++id) task_log_[id].id = id;
+    for (const Task& task : state_.tasks) {
       task_log_[task.id] =
           TaskRecord{task.id,      task.source_depot, task.target_clinic, task.urgency,
                      task.restock, task.created_step, task.deadline_step, -1,

@@ -8,19 +8,19 @@ namespace uavmarl {
 
 int Env::create_task(int clinic, Urgency urgency, bool restock) {
   Task task;
-  task.id = next_task_id_++;
+  task.id = state_.next_task_id++;
   task.source_depot = scenario_->source_depot(clinic);
   task.target_clinic = clinic;
   task.urgency = urgency;
-  task.created_step = t_;
-  task.deadline_step = t_ + config_.deadline(urgency);
+  task.created_step = state_.step;
+  task.deadline_step = state_.step + config_.deadline(urgency);
   task.restock = restock;
   task.patient_alive = !restock;
-  tasks_.push_back(task);  // capacity max_active was reserved: no allocation
-  ++metrics_.tasks_created;
-  ++metrics_.created_by_urgency[static_cast<int>(urgency)];
-  if (restock) ++metrics_.restocks_created;
-  if (feasible_on_time(task)) ++metrics_.on_time_feasible;
+  state_.tasks.push_back(task);  // capacity max_active was reserved: no allocation
+  ++state_.metrics.tasks_created;
+  ++state_.metrics.created_by_urgency[static_cast<int>(urgency)];
+  if (restock) ++state_.metrics.restocks_created;
+  if (feasible_on_time(task)) ++state_.metrics.on_time_feasible;
   if (record_tasks_) {
     task_log_.push_back(TaskRecord{task.id, task.source_depot, clinic, urgency, restock,
                                    task.created_step, task.deadline_step, -1, -1, -1});
@@ -30,14 +30,14 @@ int Env::create_task(int clinic, Urgency urgency, bool restock) {
 
 void Env::remove_task(int index) {
   // Erase keeps creation order, which the tie-breaks by id rely on.
-  tasks_.erase(tasks_.begin() + index);
+  state_.tasks.erase(state_.tasks.begin() + index);
 }
 
 bool Env::feasible_on_time(const Task& task) const {
   const Cell source = scenario_->depot_cell(task.source_depot);
   const int leg = manhattan(source, scenario_->clinic_cell(task.target_clinic));
   const int budget = task.deadline_step - task.created_step;
-  for (const Uav& uav : uavs_) {
+  for (const Uav& uav : state_.uavs) {
     if (uav.grounded || uav.task_id >= 0) continue;
     if (manhattan(uav.cell, source) + leg <= budget) return true;
   }
@@ -47,7 +47,7 @@ bool Env::feasible_on_time(const Task& task) const {
 void Env::penalise_violation(const Task& task, int holder) {
   const RewardConfig& r = config_.reward;
   const bool critical = task.urgency == Urgency::kCritical;
-  if (critical && task.patient_alive) ++metrics_.deaths;
+  if (critical && task.patient_alive) ++state_.metrics.deaths;
   const double mortality = critical ? r.mortality : 0.0;
   if (holder >= 0) {
     pay(holder, RewardRow::kViolation, r.deadline_violation);
@@ -62,16 +62,16 @@ void Env::penalise_violation(const Task& task, int holder) {
 }
 
 void Env::check_deadlines() {
-  for (int index = 0; index < static_cast<int>(tasks_.size());) {
-    Task& task = tasks_[index];
-    if (t_ <= task.deadline_step) {
+  for (int index = 0; index < static_cast<int>(state_.tasks.size());) {
+    Task& task = state_.tasks[index];
+    if (state_.step <= task.deadline_step) {
       ++index;
       continue;
     }
     if (task.holder < 0) {  // expires pending
-      ++metrics_.expired;
+      ++state_.metrics.expired;
       penalise_violation(task, -1);
-      if (task.restock) restock_open_[task.target_clinic] = 0;
+      if (task.restock) state_.restock_open[task.target_clinic] = 0;
       remove_task(index);
       continue;
     }
@@ -86,23 +86,23 @@ void Env::check_deadlines() {
 
 void Env::update_inventories() {
   std::fill(waiting_patients_.begin(), waiting_patients_.end(), 0);
-  for (const Task& task : tasks_) {
+  for (const Task& task : state_.tasks) {
     if (task.patient_alive) ++waiting_patients_[task.target_clinic];
   }
-  const int clinics = static_cast<int>(inventory_.size());
+  const int clinics = static_cast<int>(state_.inventory.size());
   for (int c = 0; c < clinics; ++c) {
-    double& units = inventory_[c];
+    double& units = state_.inventory[c];
     units = std::max(0.0, units - config_.consumption * (1.0 + waiting_patients_[c] / 10.0));
-    if (units >= config_.restock_threshold || restock_open_[c]) continue;
+    if (units >= config_.restock_threshold || state_.restock_open[c]) continue;
     // A restock counts against max_active; when full it is raised on a later step.
-    if (static_cast<int>(tasks_.size()) >= config_.max_active) continue;
+    if (static_cast<int>(state_.tasks.size()) >= config_.max_active) continue;
     create_task(c, units == 0.0 ? Urgency::kUrgent : Urgency::kStandard, true);
-    restock_open_[c] = 1;
+    state_.restock_open[c] = 1;
   }
 }
 
 Urgency Env::draw_urgency() {
-  const double u = rng_.uniform();
+  const double u = state_.rng.uniform();
   const auto& p = config_.urgency_probability;
   if (u < p[0]) return Urgency::kCritical;
   if (u < p[0] + p[1]) return Urgency::kUrgent;
@@ -110,19 +110,20 @@ Urgency Env::draw_urgency() {
 }
 
 void Env::arrive() {
-  if (!rng_.bernoulli(config_.arrival_rate)) return;
-  if (static_cast<int>(tasks_.size()) >= config_.max_active) {
-    ++metrics_.tasks_dropped;
+  if (!state_.rng.bernoulli(config_.arrival_rate)) return;
+  if (static_cast<int>(state_.tasks.size()) >= config_.max_active) {
+    ++state_.metrics.tasks_dropped;
     return;
   }
   const Urgency urgency = draw_urgency();
-  const int clinic = static_cast<int>(rng_.below(static_cast<uint32_t>(inventory_.size())));
+  const int clinic =
+      static_cast<int>(state_.rng.below(static_cast<uint32_t>(state_.inventory.size())));
   create_task(clinic, urgency, false);
 }
 
 int Env::inject_task(int clinic, Urgency urgency, bool restock) {
-  if (static_cast<int>(tasks_.size()) >= config_.max_active) return -1;
-  if (restock) restock_open_[clinic] = 1;
+  if (static_cast<int>(state_.tasks.size()) >= config_.max_active) return -1;
+  if (restock) state_.restock_open[clinic] = 1;
   return create_task(clinic, urgency, restock);
 }
 

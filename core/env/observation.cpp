@@ -40,26 +40,26 @@ void Env::gather_observation_context() const {
   c.inv_max_steps = 1.0f / static_cast<float>(config_.max_steps);
   c.inv_standard = 1.0f / static_cast<float>(config_.deadline(Urgency::kStandard));
   c.pending_count = 0;
-  for (int index = 0; index < static_cast<int>(tasks_.size()); ++index) {
-    const Task& task = tasks_[index];
+  for (int index = 0; index < static_cast<int>(state_.tasks.size()); ++index) {
+    const Task& task = state_.tasks[index];
     if (task.holder >= 0) continue;
     PendingView& view = c.pending[c.pending_count++];
     view.source = scenario_->depot_cell(task.source_depot);
     view.target = scenario_->clinic_cell(task.target_clinic);
     view.urgency = task.urgency;
-    view.remaining = static_cast<float>(task.deadline_step - t_) * c.inv_standard;
+    view.remaining = static_cast<float>(task.deadline_step - state_.step) * c.inv_standard;
     // Ties after distance: urgency, deadline, then index (creation order, as the id).
     view.tie_key = (static_cast<uint64_t>(task.urgency) << 40) |
                    (static_cast<uint64_t>(task.deadline_step) << 16) |
                    static_cast<uint64_t>(c.pending_count - 1);
   }
-  const int active = static_cast<int>(tasks_.size());
+  const int active = static_cast<int>(state_.tasks.size());
   c.active_fraction = static_cast<float>(active) / static_cast<float>(config_.max_active);
   c.pending_fraction =
       active > 0 ? static_cast<float>(c.pending_count) / static_cast<float>(active) : 0.0f;
   const int held = active - c.pending_count;
-  c.mission_progress =
-      static_cast<float>(metrics_.delivered + held) / static_cast<float>(config_.tasks_to_complete);
+  c.mission_progress = static_cast<float>(state_.metrics.delivered + held) /
+                       static_cast<float>(config_.tasks_to_complete);
 }
 
 void Env::write_observations(std::span<float> out) const {
@@ -74,7 +74,7 @@ void Env::write_observation(int i, float* out) const {
 
 void Env::write_observation_in_context(int i, float* out) const {
   const ObservationContext& c = obs_context_;
-  const Uav& self = uavs_[i];
+  const Uav& self = state_.uavs[i];
   const Cell at = self.cell;
   auto put_offset = [&](Cell to, float* slot) {
     slot[0] = static_cast<float>(to.x - at.x) * c.inv_w;
@@ -92,10 +92,10 @@ void Env::write_observation_in_context(int i, float* out) const {
   // 2. Others, by last-known distance, then id. Each lands at its rank among the keys
   // (unique: the id is in the low bits), counted without branches; a large fleet sorts,
   // since counting is quadratic.
-  const Sighting* seen = &known_[i * fleet_size_];
+  const Sighting* seen = &state_.known[i * fleet_size_];
   auto put_other = [&](int j, float* slot) {
     put_offset(seen[j].cell, slot);
-    slot[2] = static_cast<float>(t_ - seen[j].step) * c.inv_max_steps;
+    slot[2] = static_cast<float>(state_.step - seen[j].step) * c.inv_max_steps;
   };
   const int others = fleet_size_ - 1;
   if (others <= kRankSortMax && rank_keys_fit_) {
@@ -163,7 +163,8 @@ void Env::write_observation_in_context(int i, float* out) const {
   // 4. Held task.
   if (const Task* task = self.task_id >= 0 ? find_task(self.task_id) : nullptr) {
     put_offset(scenario_->clinic_cell(task->target_clinic), out);
-    out[2] = static_cast<float>(task->deadline_step - t_) * c.inv_standard;  // < 0 when late
+    out[2] =
+        static_cast<float>(task->deadline_step - state_.step) * c.inv_standard;  // < 0 when late
     write_urgency(task->urgency, out + 3);
   } else {
     std::fill(out, out + 6, 0.0f);
@@ -178,7 +179,7 @@ void Env::write_observation_in_context(int i, float* out) const {
   // 7. Global.
   out[0] = c.active_fraction;
   out[1] = c.pending_fraction;
-  out[2] = static_cast<float>(t_) * c.inv_max_steps;
+  out[2] = static_cast<float>(state_.step) * c.inv_max_steps;
   if (config_.obs_mission_progress) out[3] = c.mission_progress;
 }
 

@@ -22,6 +22,21 @@ struct Task {
   bool patient_alive = true;
 };
 
+// Task's fields for the checkpoint codec, listed like Uav's (env.h, for_each_uav_field).
+template <typename S, typename Visit>
+void for_each_task_field(S& t, Visit&& visit) {
+  visit("id", t.id);
+  visit("source_depot", t.source_depot);
+  visit("target_clinic", t.target_clinic);
+  visit("urgency", t.urgency);
+  visit("created_step", t.created_step);
+  visit("deadline_step", t.deadline_step);
+  visit("holder", t.holder);
+  visit("late", t.late);
+  visit("restock", t.restock);
+  visit("patient_alive", t.patient_alive);
+}
+
 // One row of the task table written with recorded trajectories (results/README.md).
 struct TaskRecord {
   int id = 0;

@@ -1,11 +1,17 @@
 #include "core/io/types.h"
 
 #include <array>
+#include <type_traits>
 
 #include "core/io/check.h"
+#include "core/io/location.h"
 
 namespace uavmarl::h5 {
 namespace {
+
+static_assert(std::is_same_v<hid_t, int64_t>,
+              "h5::Location (core/io/location.h) stores identifiers as int64_t, hid_t since "
+              "HDF5 1.10");
 
 constexpr std::array<const char*, 2> kBoolNames = {"FALSE", "TRUE"};
 

@@ -15,7 +15,7 @@
 
 #include <span>
 
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/tensor.h"
 
 namespace uavmarl::nn {

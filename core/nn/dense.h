@@ -22,7 +22,7 @@
 
 #include <string_view>
 
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/activation.h"
 #include "core/nn/gemm.h"
 #include "core/nn/parameter_set.h"

@@ -14,7 +14,7 @@
 // xavier_uniform.
 #pragma once
 
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/tensor.h"
 
 namespace uavmarl::nn {

@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/parameter_set.h"
 #include "core/nn/tensor.h"
 

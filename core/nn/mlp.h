@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/activation.h"
 #include "core/nn/dense.h"
 #include "core/nn/parameter_set.h"

@@ -1,7 +1,8 @@
 #include "core/sweep/config_difference.h"
 
-#include "core/config/ini.h"
-#include "core/config/ini_source.h"
+#include <utility>
+#include <vector>
+
 #include "core/error.h"
 
 namespace uavmarl::sweep {
@@ -10,29 +11,24 @@ bool is_how_it_runs(std::string_view key) {
   return key == "run.threads" || key == "run.quiet" || key == "run.log_every" || key == "run.out";
 }
 
+namespace {
+
+std::optional<KeyDifference> first_of(std::vector<KeyDifference> differences) {
+  if (differences.empty()) return std::nullopt;
+  return std::move(differences.front());
+}
+
+}  // namespace
+
 std::optional<KeyDifference> first_difference(const config::Config& stored,
                                               const config::Config& wanted) {
-  for (const config::KeySpec& spec : wanted.schema().keys()) {
-    if (is_how_it_runs(spec.name)) continue;
-    if (stored.value(spec.name) != wanted.value(spec.name)) {
-      return KeyDifference{spec.name, stored.get_text(spec.name), wanted.get_text(spec.name)};
-    }
-  }
-  return std::nullopt;
+  return first_of(config::key_differences(stored, wanted, is_how_it_runs));
 }
 
 std::optional<KeyDifference> stored_difference(std::string_view stored_ini,
                                                const config::Config& wanted,
                                                std::string_view source) {
-  config::Config stored(wanted.schema());
-  // Only keys this schema knows may be compared; an unknown one is a difference itself.
-  for (const config::IniEntry& entry : config::parse_ini(stored_ini, source)) {
-    if (!wanted.schema().contains(entry.key)) {
-      return KeyDifference{entry.key, entry.value, "(no such key)"};
-    }
-  }
-  config::apply_ini_text(stored, stored_ini, source);
-  return first_difference(stored, wanted);
+  return first_of(config::stored_key_differences(stored_ini, wanted, source, is_how_it_runs));
 }
 
 std::string mismatch_message(const std::string& file, const KeyDifference& difference) {

@@ -9,14 +9,11 @@
 #include <string_view>
 
 #include "core/config/config.h"
+#include "core/config/key_differences.h"
 
 namespace uavmarl::sweep {
 
-struct KeyDifference {
-  std::string key;
-  std::string stored;  // the value in the file, as INI text
-  std::string wanted;  // the value this sweep gives it
-};
+using config::KeyDifference;  // stored: the value in the file; wanted: this sweep's
 
 // Whether KEY is left out of the comparison: run.threads, run.quiet, run.log_every, run.out.
 bool is_how_it_runs(std::string_view key);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/env/env.h"
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/init.h"
 
 namespace uavmarl {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/env/env.h"
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/env/vec_env.h"
 #include "tests/core/env/env_test_helpers.h"
 

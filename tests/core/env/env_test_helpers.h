@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "core/env/env.h"
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/env/scenario.h"
 #include "core/error.h"
 

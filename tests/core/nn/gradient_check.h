@@ -7,7 +7,7 @@
 
 #include <functional>
 
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "core/nn/init.h"
 #include "core/nn/tensor.h"
 

@@ -1,4 +1,4 @@
-#include "core/train/rng_io.h"
+#include "core/checkpoint/rng_io.h"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,4 @@
-#include "core/nn/parameter_io.h"
+#include "core/checkpoint/parameter_io.h"
 
 #include <gtest/gtest.h>
 

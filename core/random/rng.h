@@ -71,6 +71,7 @@ class Rng {
 
   const State& state() const { return state_; }
   void set_state(const State& state) { state_ = state; }
+  bool operator==(const Rng&) const = default;
 
  private:
   static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

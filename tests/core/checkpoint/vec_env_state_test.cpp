@@ -3,7 +3,7 @@
 // saved (step 0, mid-episode, right after an episode ended) and whatever the restored
 // VecEnv did before; a group from another run is a UsageError naming both sides, a
 // damaged one a RunError, and neither changes the VecEnv.
-#include "core/env/vec_env_state.h"
+#include "core/checkpoint/vec_env_state.h"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -314,9 +314,9 @@ TEST(VecEnvState, DamagedGroupIsARunErrorAndLeavesTheVecEnvAlone) {
 
   {  // a dataset missing
     h5::File file = h5::File::open_read_write(dir / "c.h5");
-    ASSERT_GE(H5Ldelete(file.id(), "sampler/envs/known", H5P_DEFAULT), 0);
+    ASSERT_GE(H5Ldelete(file.id(), "sampler/envs/known_counts", H5P_DEFAULT), 0);
     file.close();
-    EXPECT_NE(error_of<RunError>([&] { load(dir / "c.h5", target); }).find("known"),
+    EXPECT_NE(error_of<RunError>([&] { load(dir / "c.h5", target); }).find("known_counts"),
               std::string::npos);
     expect_untouched();
   }
@@ -333,10 +333,11 @@ TEST(VecEnvState, DamagedGroupIsARunErrorAndLeavesTheVecEnvAlone) {
   save(dir / "c.h5", original);
   {  // a UAV of the last environment off the grid: nothing is restored, not even env 0
     std::vector<int64_t> uavs =
-        h5::read_array<int64_t>(h5::File::open_read_only(dir / "c.h5"), "sampler/envs/uavs").data;
+        h5::read_array<int64_t>(h5::File::open_read_only(dir / "c.h5"), "sampler/envs/uavs_counts")
+            .data;
     const size_t width = uavs.size() / (kEnvs * kFleet);
     uavs[(kEnvs - 1) * kFleet * width] = 1000;  // x of UAV 0 of environment 2
-    replace_dataset<int64_t>(dir / "c.h5", "uavs", uavs, {kEnvs, kFleet, width});
+    replace_dataset<int64_t>(dir / "c.h5", "uavs_counts", uavs, {kEnvs, kFleet, width});
     const std::string message = error_of<RunError>([&] { load(dir / "c.h5", target); });
     EXPECT_NE(message.find("environment 2"), std::string::npos) << message;
     EXPECT_NE(message.find("uav 0 cell.x = 1000"), std::string::npos) << message;

@@ -4,8 +4,8 @@
 
 #include <string_view>
 
-#include "core/env/rng.h"
 #include "core/io/location.h"
+#include "core/random/rng.h"
 
 namespace uavmarl {
 
