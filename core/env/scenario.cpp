@@ -4,17 +4,14 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <numbers>
 #include <sstream>
 
 #include "core/embedded.h"
+#include "core/env/projection.h"
 #include "core/error.h"
 
 namespace uavmarl {
 namespace {
-
-constexpr double kMetresPerDegreeLon = 111320.0;  // at the equator, scaled by cos(lat0)
-constexpr double kMetresPerDegreeLat = 110574.0;
 
 std::string trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -129,11 +126,10 @@ std::vector<Facility> take_role(const std::vector<Facility>& all, FacilityRole r
 }  // namespace
 
 Cell project_to_grid(double lat, double lon, const EnvConfig& config) {
-  const double lat0_rad = config.center_lat * std::numbers::pi / 180.0;
-  const double east_m = (lon - config.center_lon) * kMetresPerDegreeLon * std::cos(lat0_rad);
-  const double north_m = (lat - config.center_lat) * kMetresPerDegreeLat;
-  const double x = std::floor((east_m + config.grid_width * config.cell_m / 2.0) / config.cell_m);
-  const double y = std::floor((north_m + config.grid_height * config.cell_m / 2.0) / config.cell_m);
+  const PlanePoint p = LocalPlane(config.center_lat, config.center_lon).to_plane(lat, lon);
+  const double x = std::floor((p.east_m + config.grid_width * config.cell_m / 2.0) / config.cell_m);
+  const double y =
+      std::floor((p.north_m + config.grid_height * config.cell_m / 2.0) / config.cell_m);
   // Clamp before the cast so a far-away facility stays detectably outside the grid.
   constexpr double kFar = 1e6;
   return Cell{static_cast<int>(std::clamp(x, -kFar, kFar)),

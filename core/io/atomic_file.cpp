@@ -58,6 +58,10 @@ fs::path prepare_output(const fs::path& final_path, ExistingFile existing) {
 
 }  // namespace
 
+fs::path prepare_output_path(const fs::path& final_path, ExistingFile existing) {
+  return prepare_output(final_path, existing);
+}
+
 fs::path partial_path_for(const fs::path& final_path) {
   fs::path partial = final_path;
   partial += ".partial";

@@ -16,6 +16,12 @@ enum class ExistingFile { kRefuse, kReplace };
 // FINAL_PATH.partial: where a result is written until it is complete.
 std::filesystem::path partial_path_for(const std::filesystem::path& final_path);
 
+// The checks every output file passes before anything is written (a file name; an existing
+// file refused under kRefuse; its directory created and writable), for outputs that are not
+// HDF5 (core/io/text_output.h). Returns FINAL_PATH.partial; throws UsageError naming the path.
+std::filesystem::path prepare_output_path(const std::filesystem::path& final_path,
+                                          ExistingFile existing);
+
 class AtomicOutputFile {
  public:
   // Creates FINAL_PATH's directories and FINAL_PATH.partial (truncating a stale one).
