@@ -39,6 +39,24 @@ endif()
 # Debian's oneDNN threads with OpenMP; core/nn calls omp_set_num_threads to keep it on the
 # calling thread, so it links libgomp itself (no -fopenmp: our code has no OpenMP regions).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# OpenStreetMap extracts (core/osm/): libosmium and protozero are header-only (Debian's
+# libosmium2-dev, libprotozero-dev); XML needs expat, PBF zlib (and lz4 for blocks that
+# osmium-tool wrote with lz4), .osm.gz zlib, .osm.bz2 bzip2. All are libosmium2-dev's
+# dependencies.
+find_path(OSMIUM_INCLUDE_DIR osmium/version.hpp)
+find_path(PROTOZERO_INCLUDE_DIR protozero/version.hpp)
+if(NOT OSMIUM_INCLUDE_DIR OR NOT PROTOZERO_INCLUDE_DIR)
+  message(FATAL_ERROR "libosmium or protozero not found: install Debian's libosmium2-dev "
+                      "(scripts/setup.sh does)")
+endif()
+find_package(EXPAT REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(BZip2 REQUIRED)
+find_path(LZ4_INCLUDE_DIR lz4.h)
+find_library(LZ4_LIBRARY lz4)
+if(NOT LZ4_INCLUDE_DIR OR NOT LZ4_LIBRARY)
+  message(FATAL_ERROR "lz4 not found: install Debian's liblz4-dev (libosmium2-dev pulls it in)")
+endif()
 
 # Everything a user needs at run time is compiled in (scenario, presets), so the
 # binary never reads the source tree.
@@ -88,6 +106,9 @@ target_link_libraries(uavmarl_core
   PUBLIC Eigen3::Eigen TBB::tbb Boost::headers Threads::Threads ${HDF5_C_LIBRARIES})
 target_include_directories(uavmarl_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(uavmarl_core PRIVATE DNNL::dnnl ${OpenMP_CXX_LIBRARIES})
+target_include_directories(uavmarl_core SYSTEM PRIVATE ${OSMIUM_INCLUDE_DIR} ${PROTOZERO_INCLUDE_DIR})
+target_link_libraries(uavmarl_core PRIVATE EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 ${LZ4_LIBRARY})
+target_compile_definitions(uavmarl_core PRIVATE OSMIUM_WITH_LZ4)
 
 # algorithms: learning algorithms built into the executable.
 file(GLOB_RECURSE UAVMARL_ALGO_SOURCES CONFIGURE_DEPENDS algorithms/*.cpp)

@@ -108,7 +108,8 @@ void add_world_fields(std::vector<EnvField>& fields) {
            &EnvConfig::center_lon));
   fields.push_back(bind(
       integer("scenario.depots", "depots", "Depots D: the first D depot rows of the facility table")
-          .at_least(1),
+          .at_least(1)
+          .with_alias("depots"),
       &EnvConfig::depots));
   fields.push_back(bind(integer("scenario.clinics", "clinics",
                                 "Clinics H: the first H clinic rows of the facility table")
