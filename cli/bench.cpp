@@ -1,5 +1,5 @@
 // `uavmarl bench SUITE`: measured throughput, medians of repeated runs, printed as a
-// table and, with --out, written to /bench. Suites: env, nn, train.
+// table and, with --out, written to /bench. Suites: env, nn, train, osm.
 #include <cstdio>
 
 #include "cli/commands.h"
@@ -8,6 +8,7 @@
 #include "core/bench/bench_keys.h"
 #include "core/bench/env_bench.h"
 #include "core/bench/nn_bench.h"
+#include "core/bench/osm_bench.h"
 #include "core/bench/train_bench.h"
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
@@ -28,7 +29,8 @@ void print_rows(const std::vector<BenchRow>& rows) {
   std::printf("  %-25s %5s %7s %16s %16s %16s %8s\n", "figure", "N", "threads", "median", "min",
               "max", "ratio");
   for (const BenchRow& r : rows) {
-    const int decimals = r.median < 1000 ? 1 : 0;  // latencies in us, rates in the millions
+    // Latencies in us, rates in the millions, import times (bench osm) in s.
+    const int decimals = r.unit == "s" ? 2 : r.median < 1000 ? 1 : 0;
     std::printf("  %-25s %5d %7d %16.*f %16.*f %16.*f %8.2f  %s\n", r.name.c_str(), r.fleet_size,
                 r.threads, decimals, r.median, decimals, r.min, decimals, r.max, r.ratio,
                 r.unit.c_str());
@@ -70,14 +72,14 @@ int run_bench(const Args& args) {
   declare_bench_keys(schema);
   const ParsedCommandLine parsed = parse_command_line(schema, "bench", rest, kBenchOptions);
   if (parsed.help || suite.empty()) {
-    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env, nn, train\n\n",
+    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env, nn, train, osm\n\n",
                parsed.help ? stdout : stderr);
-    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env, nn, train");
+    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env, nn, train, osm");
     std::fputs(help_text(schema, "bench", {"bench", "run"}, kBenchOptions).c_str(), stdout);
     return kExitOk;
   }
-  if (suite != "env" && suite != "nn" && suite != "train") {
-    throw UsageError("bench: unknown suite '" + suite + "'; suites are: env, nn, train");
+  if (suite != "env" && suite != "nn" && suite != "train" && suite != "osm") {
+    throw UsageError("bench: unknown suite '" + suite + "'; suites are: env, nn, train, osm");
   }
 
   const EnvConfig env = env_config_from(parsed.config);
@@ -113,6 +115,13 @@ int run_bench(const Args& args) {
         "512-256-128, %d threads, median of %d runs of %.1f s (ratio: to ppo)\n",
         env.fleet_size, all_threads, options.repeats, options.seconds_per_repeat);
     rows = bench_train(registry, parsed.config, options);
+  } else if (suite == "osm") {
+    const OsmBenchOptions options{settings.osm_nodes, settings.repeats, all_threads};
+    std::printf(
+        "bench osm: scenario --osm on a synthetic extract of %lld nodes (XML, then PBF), %d "
+        "threads, median of %d runs in s (ratio: to the %.0f s target)\n",
+        static_cast<long long>(options.nodes), all_threads, options.repeats, kOsmImportTarget_s);
+    rows = bench_osm(env, options);
   } else {
     NnBenchOptions options;
     options.repeats = settings.repeats;

@@ -16,6 +16,9 @@ void declare_bench_keys(config::Schema& schema) {
   schema.add(config::real_key("bench.train_seconds", 2.0, "s",
                               "Training time per measurement (bench train)")
                  .at_least(0.0));
+  schema.add(config::count_key("bench.osm_nodes", 1'000'000, "nodes",
+                               "Nodes of the synthetic OpenStreetMap extract (bench osm)")
+                 .at_least(1));
   schema.add(config::string_key("bench.algorithms", "",
                                 "Comma-separated algorithms to measure (bench train); empty: "
                                 "every registered one"));
@@ -28,6 +31,7 @@ BenchSettings bench_settings_from(const config::Config& config) {
   s.envs = config.get_int("bench.envs");
   s.train_seconds = config.get_real("bench.train_seconds");
   s.algorithms = config.get_string("bench.algorithms");
+  s.osm_nodes = config.get_count("bench.osm_nodes");
   return s;
 }
 

@@ -1,6 +1,7 @@
 // Keys of `uavmarl bench`: how long and how often each figure is measured.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "core/config/config.h"
@@ -16,6 +17,7 @@ struct BenchSettings {
   int envs = 64;
   double train_seconds = 2.0;
   std::string algorithms;  // comma-separated; empty: all
+  int64_t osm_nodes = 1'000'000;
 };
 
 BenchSettings bench_settings_from(const config::Config& config);
