@@ -63,7 +63,7 @@ TEST_F(OsmScenario, XmlExtractBecomesTheScenarioOfTheRule) {
   EXPECT_NE(r.output.find("warning: 'Twin Clinic B' (n8) shares cell (12, 12) with 'Twin Clinic'"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("10 hospitals and clinics, 1 outside the grid's box"), std::string::npos)
+  EXPECT_NE(r.output.find("11 hospitals and clinics, 2 outside the grid's box"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("2 depots, 6 clinics, 1 spares"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("School"), std::string::npos) << r.output;
@@ -122,6 +122,23 @@ TEST_F(OsmScenario, PbfConvertedByOsmiumGivesTheSameRows) {
     return csv.substr(csv.find("name,role,lat,lon"));
   };
   EXPECT_EQ(body(from_pbf), body(from_xml));
+}
+
+TEST_F(OsmScenario, CompressedXmlGivesTheSameRows) {
+  for (const char* tool : {"gzip", "bzip2"}) {
+    if (run_shell(std::string("command -v ") + tool + " >/dev/null 2>&1").exit_code != 0) {
+      GTEST_SKIP() << tool << " is not installed";
+    }
+  }
+  ASSERT_EQ(run_shell("cd '" + dir_.path() +
+                      "' && gzip -c city.osm > city.osm.gz && bzip2 -c city.osm > city.osm.bz2")
+                .exit_code,
+            0);
+  for (const char* extract : {"city.osm.gz", "city.osm.bz2"}) {
+    const auto r = import("--overwrite", extract);
+    ASSERT_EQ(r.exit_code, 0) << extract << "\n" << r.output;
+    EXPECT_EQ(rows_of(read_text(dir_.file("city.csv"))), kExpectedRows) << extract;
+  }
 }
 
 TEST_F(OsmScenario, DepotsByNameAndByCount) {

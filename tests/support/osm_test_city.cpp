@@ -95,6 +95,9 @@ std::string osm_test_city_xml(const EnvConfig& config) {
 
   const std::vector<int> way_hospital = city.square(100, city.in_cell(kWayHospitalCell), 200);
   city.way(10, way_hospital, tag("healthcare", "hospital") + tag("name", "Way Hospital"));
+  // A hospital outline 20 km east of the grid: beyond the margin whose nodes are kept.
+  const std::vector<int> far_way = city.square(120, city.in_cell({80, 3}), 100);
+  city.way(12, far_way, tag("amenity", "hospital") + tag("name", "Far Way Hospital"));
   const std::vector<int> unnamed_way = city.square(110, city.in_cell(kUnnamedWayCell), 100);
   city.way(11, unnamed_way, tag("amenity", "clinic") + tag("building", "yes"));
 

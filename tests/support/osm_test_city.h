@@ -10,8 +10,8 @@
 //   clinic w11        unnamed closed way, amenity=clinic
 //   Twin Clinic       node n3, and Twin Clinic B, node n8, in the same cell
 //   Same Name         nodes n9 and n10, two clinics of one name in different cells
-//   ignored           School (amenity=school), Pharmacy (healthcare=pharmacy), Far Hospital
-//                     (outside the grid), a street way
+//   ignored           School (amenity=school), Pharmacy (healthcare=pharmacy), a street way
+//   outside           Far Hospital (a node), Far Way Hospital (a way 20 km east)
 #pragma once
 
 #include <string>
