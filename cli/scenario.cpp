@@ -7,14 +7,12 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
 #include "core/env/scenario_map.h"
 #include "core/error.h"
-#include "core/io/text_output.h"
+#include "core/osm/city_file.h"
 #include "core/osm/facility_reader.h"
 #include "core/osm/import_report.h"
-#include "core/osm/osm_import.h"
 
 namespace uavmarl::cli {
 namespace {
@@ -62,19 +60,15 @@ int import_city(const ParsedCommandLine& parsed, const EnvConfig& env) {
   }
   const std::string out = *parsed.value("out");
   const auto start = std::chrono::steady_clock::now();
-  const osm::OsmImport import = osm::import_osm(request, env);
-  const std::string csv = osm::import_csv(import, request, env);
-  // The check --scenario makes, before anything is written.
-  const auto scenario = Scenario::from_csv(csv, out, env);
-  io::write_text_atomically(
-      out, csv,
+  const osm::CityFile city = osm::write_city_file(
+      request, env, out,
       parsed.has_switch("overwrite") ? h5::ExistingFile::kReplace : h5::ExistingFile::kRefuse);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fputs(osm::import_warnings(import).c_str(), stderr);
-  std::fputs(osm::import_summary(import, request, env, out, seconds).c_str(), stdout);
+  std::fputs(osm::import_warnings(city.import).c_str(), stderr);
+  std::fputs(osm::import_summary(city.import, request, env, out, seconds).c_str(), stdout);
   std::printf("\n");
-  draw(*scenario, env.fleet_size);
+  draw(*city.scenario, env.fleet_size);
   return kExitOk;
 }
 

@@ -6,9 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/env/scenario.h"
-#include "core/io/text_output.h"
-#include "core/osm/osm_import.h"
+#include "core/osm/city_file.h"
 #include "core/osm/synthetic_extract.h"
 
 namespace uavmarl {
@@ -35,15 +33,12 @@ class TemporaryFolder {
   fs::path path_;
 };
 
-// What `scenario --osm` does before drawing: import, CSV, the --scenario check, the write.
+// What `scenario --osm` does before printing (core/osm/city_file.h).
 double import_once(const std::string& extract, const fs::path& csv_path, const EnvConfig& config,
                    int threads) {
   const auto start = std::chrono::steady_clock::now();
-  osm::OsmImportRequest request{extract, {}, threads};
-  const osm::OsmImport import = osm::import_osm(request, config);
-  const std::string csv = osm::import_csv(import, request, config);
-  Scenario::from_csv(csv, csv_path.string(), config);
-  io::write_text_atomically(csv_path, csv, h5::ExistingFile::kReplace);
+  osm::write_city_file({extract, {}, threads}, config, csv_path.string(),
+                       h5::ExistingFile::kReplace);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

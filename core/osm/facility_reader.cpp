@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A facility way or relation whose geometry waits for the later reads.
+// A facility way or relation, placed once the read is over and its ways are known.
 struct PendingFacility {
   OsmFacility facility;
   std::vector<int64_t> outer_ways;  // relations: member ways, "inner" role apart
@@ -27,7 +27,7 @@ struct PendingFacility {
 };
 
 // Node ids of the ways kept, flat: way i owns refs[offset, offset + count). Ways arrive in
-// id order in a sorted file; find() sorts once if they did not.
+// id order in a sorted file; sort_once() sorts them when they did not, before any find().
 struct WayStore {
   struct Entry {
     int64_t id;
