@@ -9,7 +9,9 @@ namespace {
 // The CSV reader splits at commas outside double quotes and skips lines that start with
 // '#'; facility names never hold a double quote (core/osm/facility_names.h).
 std::string csv_name(const std::string& name) {
-  if (name.find(',') != std::string::npos || name.front() == '#') return '"' + name + '"';
+  if (name.find(',') != std::string::npos || (!name.empty() && name.front() == '#')) {
+    return '"' + name + '"';
+  }
   return name;
 }
 

@@ -177,9 +177,21 @@ TEST_F(OsmScenario, BadRequestsExitTwoSayingWhatWasFoundAndLeaveNoFile) {
   const auto again = import();
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.output.find("already exists; pass --overwrite"), std::string::npos);
-  const auto no_out = run_uavmarl("scenario --osm city.osm", dir_.path());
-  EXPECT_EQ(no_out.exit_code, 2);
-  EXPECT_NE(no_out.output.find("--out FILE.csv"), std::string::npos) << no_out.output;
+  const struct {
+    const char* args;
+    const char* expected;
+  } usages[] = {
+      {"scenario --osm city.osm", "--out FILE.csv"},
+      {"scenario --out x.csv", "go with --osm"},
+      {"scenario --depot 'Way Hospital'", "go with --osm"},
+      {"scenario --osm city.osm --out x.csv --scenario city.csv", "not both"},
+  };
+  for (const auto& u : usages) {
+    const auto r = run_uavmarl(u.args, dir_.path());
+    EXPECT_EQ(r.exit_code, 2) << u.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(u.expected), std::string::npos) << u.args << "\n" << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir_.file("x.csv")));
 }
 
 TEST_F(OsmScenario, BrokenExtractsExitTwoNamingTheFile) {
