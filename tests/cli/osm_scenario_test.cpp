@@ -51,10 +51,11 @@ class OsmScenario : public ::testing::Test {
   ScratchDir dir_;
 };
 
+// Depots by footprint, then clinics by footprint (nodes at 0 m2, by name), then the spare.
 const std::vector<std::string> kExpectedRows = {
-    "Campus Hospital,depot", "Way Hospital,depot", "clinic w11,clinic",
-    "Node Hospital,clinic",  "Same Name,clinic",   "Same Name (2),clinic",
-    "Twin Clinic,clinic",    "clinic n2,clinic",   "Twin Clinic B,spare"};
+    "Campus Hospital,depot", "Way Hospital,depot", "Long Clinic,clinic",   "clinic w11,clinic",
+    "Node Hospital,clinic",  "Same Name,clinic",   "Same Name (2),clinic", "Twin Clinic,clinic",
+    "clinic n2,clinic",      "Twin Clinic B,spare"};
 
 TEST_F(OsmScenario, XmlExtractBecomesTheScenarioOfTheRule) {
   const auto r = import();
@@ -63,9 +64,9 @@ TEST_F(OsmScenario, XmlExtractBecomesTheScenarioOfTheRule) {
   EXPECT_NE(r.output.find("warning: 'Twin Clinic B' (n8) shares cell (12, 12) with 'Twin Clinic'"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("11 hospitals and clinics, 2 outside the grid's box"), std::string::npos)
+  EXPECT_NE(r.output.find("12 hospitals and clinics, 2 outside the grid's box"), std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("2 depots, 6 clinics, 1 spares"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 depots, 7 clinics, 1 spares"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("School"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("Pharmacy"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir_.file("city.csv.partial")));
@@ -74,6 +75,7 @@ TEST_F(OsmScenario, XmlExtractBecomesTheScenarioOfTheRule) {
 TEST_F(OsmScenario, TheFileLoadsWithScenarioIntoTheCellsOfTheCity) {
   ASSERT_EQ(import().exit_code, 0);
   EnvConfig config;
+  config.clinics = 7;  // every clinic row
   const auto scenario = Scenario::from_csv(read_text(dir_.file("city.csv")), "city.csv", config);
   ASSERT_EQ(scenario->depots().size(), 2u);
   EXPECT_EQ(scenario->depots()[0].cell, test::kCampusCell);
@@ -89,6 +91,8 @@ TEST_F(OsmScenario, TheFileLoadsWithScenarioIntoTheCellsOfTheCity) {
   EXPECT_EQ(clinic_cell("clinic n2"), test::kUnnamedNodeCell);
   EXPECT_EQ(clinic_cell("clinic w11"), test::kUnnamedWayCell);
   EXPECT_EQ(clinic_cell("Twin Clinic"), test::kTwinCell);
+  // At its area-weighted centroid; the mean of its vertices lies in the cell to the west.
+  EXPECT_EQ(clinic_cell("Long Clinic"), test::kLongClinicCell);
 
   const auto drawn = run_uavmarl("scenario --scenario city.csv", dir_.path());
   ASSERT_EQ(drawn.exit_code, 0) << drawn.output;
@@ -122,6 +126,15 @@ TEST_F(OsmScenario, PbfConvertedByOsmiumGivesTheSameRows) {
     return csv.substr(csv.find("name,role,lat,lon"));
   };
   EXPECT_EQ(body(from_pbf), body(from_xml));
+
+  // osmium-tool can also write lz4 blocks, which libosmium reads when built with lz4.
+  ASSERT_EQ(run_shell("cd '" + dir_.path() +
+                      "' && osmium cat city.osm -o lz4.osm.pbf -f pbf,pbf_compression=lz4 2>&1")
+                .exit_code,
+            0);
+  const auto lz4 = import("--overwrite", "lz4.osm.pbf");
+  ASSERT_EQ(lz4.exit_code, 0) << lz4.output;
+  EXPECT_EQ(body(read_text(dir_.file("city.csv"))), body(from_xml));
 }
 
 TEST_F(OsmScenario, CompressedXmlGivesTheSameRows) {
@@ -164,7 +177,7 @@ TEST_F(OsmScenario, BadRequestsExitTwoSayingWhatWasFoundAndLeaveNoFile) {
       {"--depot 'Node Hospitl'", "did you mean 'Node Hospital'"},
       {"--depot 'Far Hospital'", "outside the grid, in cell (40, 3)"},
       {"--depots 4", "found 3 hospitals"},
-      {"--scenario.clinics 7", "found 6 clinics"},
+      {"--scenario.clinics 8", "found 7 clinics"},
   };
   for (const auto& c : cases) {
     const auto r = import(c.args);

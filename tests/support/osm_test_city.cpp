@@ -95,6 +95,26 @@ std::string osm_test_city_xml(const EnvConfig& config) {
 
   const std::vector<int> way_hospital = city.square(100, city.in_cell(kWayHospitalCell), 200);
   city.way(10, way_hospital, tag("healthcare", "hospital") + tag("name", "Way Hospital"));
+  // A long clinic, 700 m x 100 m, drawn with eight extra vertices on its west end: its
+  // centroid is the cell centre, the mean of its vertices 233 m west, in the next cell.
+  {
+    const PlanePoint c = city.in_cell(kLongClinicCell);
+    std::vector<int> ids;
+    const PlanePoint outline[] = {{c.east_m - 350, c.north_m - 50},
+                                  {c.east_m + 350, c.north_m - 50},
+                                  {c.east_m + 350, c.north_m + 50},
+                                  {c.east_m - 350, c.north_m + 50}};
+    for (int k = 0; k < 4; ++k) {
+      city.node(130 + k, outline[k]);
+      ids.push_back(130 + k);
+    }
+    for (int k = 0; k < 8; ++k) {  // down the west side, from north to south
+      city.node(140 + k, {c.east_m - 350, c.north_m + 40 - 10.0 * k});
+      ids.push_back(140 + k);
+    }
+    ids.push_back(130);
+    city.way(13, ids, tag("amenity", "clinic") + tag("name", "Long Clinic"));
+  }
   // A hospital outline 20 km east of the grid: beyond the margin whose nodes are kept.
   const std::vector<int> far_way = city.square(120, city.in_cell({80, 3}), 100);
   city.way(12, far_way, tag("amenity", "hospital") + tag("name", "Far Way Hospital"));

@@ -6,6 +6,8 @@
 //                     600 m x 600 m minus 200 m x 200 m: the largest footprint
 //   Way Hospital      way w10, closed, 200 m x 200 m, healthcare=hospital
 //   Node Hospital     node n1, amenity=hospital (footprint 0)
+//   Long Clinic       way w13, 700 m x 100 m, most vertices on its west end: placed at its
+//                     area-weighted centroid, a cell east of the mean of its vertices
 //   clinic n2         unnamed node, healthcare=clinic
 //   clinic w11        unnamed closed way, amenity=clinic
 //   Twin Clinic       node n3, and Twin Clinic B, node n8, in the same cell
@@ -28,6 +30,7 @@ inline constexpr Cell kNodeHospitalCell{5, 5};
 inline constexpr Cell kUnnamedNodeCell{10, 10};
 inline constexpr Cell kUnnamedWayCell{25, 8};
 inline constexpr Cell kTwinCell{12, 12};
+inline constexpr Cell kLongClinicCell{22, 26};
 inline constexpr Cell kSameNameCells[2] = {{15, 3}, {3, 15}};
 
 // The extract's XML text for `config`'s grid (default: the product's defaults).
