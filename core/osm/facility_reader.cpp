@@ -260,6 +260,11 @@ class FacilityReader {
       const std::vector<Ring> outer = rings_of(p.outer_ways, incomplete);
       const std::vector<Ring> inner = rings_of(p.inner_ways, incomplete);
       OsmFacility& f = p.facility;
+      if (p.outer_ways.empty()) {
+        result_.warnings.push_back(describe_object(f) +
+                                   ": a multipolygon without outer member ways; left out");
+        continue;
+      }
       if (outer.empty()) {  // no outer member near the grid: a facility far away
         ++result_.facilities_far;
         continue;

@@ -67,6 +67,10 @@ TEST_F(OsmScenario, XmlExtractBecomesTheScenarioOfTheRule) {
   EXPECT_NE(r.output.find("12 hospitals and clinics, 2 outside the grid's box"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("2 depots, 7 clinics, 1 spares"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: r2 'Broken Relation': a multipolygon without outer member "
+                          "ways; left out"),
+            std::string::npos)
+      << r.output;
   EXPECT_EQ(r.output.find("School"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("Pharmacy"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir_.file("city.csv.partial")));

@@ -128,6 +128,12 @@ std::string osm_test_city_xml(const EnvConfig& config) {
   city.way(40, {outer[0], outer[1], outer[2]});
   city.way(41, {outer[0], outer[3], outer[2]});
   city.way(42, hole);
+  // A multipolygon with a node for its only member: nothing to draw, left out with a warning.
+  city.relation(
+      "  <relation id=\"2\" version=\"1\">\n"
+      "    <member type=\"node\" ref=\"1\" role=\"\"/>\n" +
+      tag("type", "multipolygon") + tag("amenity", "clinic") + tag("name", "Broken Relation") +
+      "  </relation>\n");
   city.relation(
       "  <relation id=\"1\" version=\"1\">\n"
       "    <member type=\"way\" ref=\"40\" role=\"outer\"/>\n"

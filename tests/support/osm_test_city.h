@@ -13,6 +13,7 @@
 //   Twin Clinic       node n3, and Twin Clinic B, node n8, in the same cell
 //   Same Name         nodes n9 and n10, two clinics of one name in different cells
 //   ignored           School (amenity=school), Pharmacy (healthcare=pharmacy), a street way
+//   left out          Broken Relation (r2, a multipolygon whose only member is a node)
 //   outside           Far Hospital (a node), Far Way Hospital (a way 20 km east)
 #pragma once
 
