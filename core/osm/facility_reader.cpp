@@ -254,6 +254,7 @@ class FacilityReader {
   }
 
   void place_ways_and_relations() {
+    locations_.sort_once();  // a file of nodes and relations only never switched to ways
     ways_.sort_once();
     for (PendingFacility& p : pending_) {
       bool incomplete = false;
