@@ -1,6 +1,6 @@
 // The `random` baseline (algorithms/README.md, heuristic policies): every UAV picks one of the
 // five actions uniformly. Seeded per episode, so evaluations repeat exactly.
-#include "core/env/rng.h"
+#include "core/random/rng.h"
 #include "plugins/plugin_api.h"
 
 namespace uavmarl {
