@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/env/projection.h"
-#include "core/env/rng.h"
 #include "core/error.h"
+#include "core/random/rng.h"
 
 namespace uavmarl::osm {
 namespace {
