@@ -389,6 +389,10 @@ TEST_P(SweepLearningInterrupt, MidTrainingThenTheSameCommandResumesBitForBit) {
 
   const auto rest = test::run_uavmarl(command, dir.path());
   ASSERT_EQ(rest.exit_code, 0) << rest.output;
+  // The log says which cell continued and from where (a batch job's only record of it).
+  EXPECT_NE(rest.output.find("resumed from its checkpoint at iteration " + std::to_string(at)),
+            std::string::npos)
+      << rest.output;
   EXPECT_FALSE(fs::exists(cut + "/ppo-n2-l0.2-s0.h5.ckpt"));
   EXPECT_EQ(summary_column(cut, "status"), std::vector<std::string>(4, "done"));
   expect_same_sweep(folder(dir, "whole"), cut);
