@@ -23,3 +23,12 @@ foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)
     OUTPUT_NAME ${fixture} PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
   add_dependencies(uavmarl_tests test_plugin_${fixture})
 endforeach()
+
+# The job-array script under a real one-node Slurm (tests/slurm/slurm_sweep_test.py): needs
+# root and Debian's slurm-wlm and munge, else it reports SKIP (exit 77). Its two array tasks
+# that run at once take both cores of a two-core machine, hence PROCESSORS.
+add_test(NAME slurm_sweep_array
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.py
+                 --uavmarl $<TARGET_FILE:uavmarl> --source ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_sweep_array PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2 LABELS slurm)
