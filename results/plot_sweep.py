@@ -39,8 +39,9 @@ import h5py  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from result_file import (UsageError, config_value, exit_code_of, read_config,  # noqa: E402
+                         root_attr)
 
-EXIT_USAGE = 2
 CELL_KEY = ["algorithm", "fleet", "arrival_rate"]
 # Evaluation metrics of /eval/summary that the figures and the table show: name -> label.
 METRICS = {
@@ -52,10 +53,6 @@ METRICS = {
 T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
         2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
         2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
-
-
-class UsageError(Exception):
-    """Bad input: the message says what and which files; exit code 2."""
 
 
 # ---------------------------------------------------------------------------- reading
@@ -71,18 +68,6 @@ def cell_files(folder):
         raise UsageError(f"{folder}: no result files (*.h5 written by uavmarl train, eval or "
                          "sweep; sweep.h5, *.partial and *.ckpt are not cell files)")
     return files
-
-
-def root_attr(file, name):
-    if name not in file.attrs:
-        raise KeyError(f"no root attribute '{name}' (not a uavmarl result file?)")
-    return str(file.attrs[name])
-
-
-def config_value(config, section, key, parse):
-    if not config.has_option(section, key):
-        raise KeyError(f"its configuration has no {section}.{key}")
-    return parse(config.get(section, key))
 
 
 def read_curve(file):
@@ -108,8 +93,7 @@ def read_summary(file):
 def read_cell(path):
     """One result file: its cell key, learning curve and evaluation summary."""
     with h5py.File(path, "r") as file:
-        config = configparser.ConfigParser(interpolation=None, strict=False)
-        config.read_string(root_attr(file, "config"))
+        config = read_config(file)
         cell = {
             "file": path.name,
             "algorithm": root_attr(file, "algorithm"),
@@ -365,12 +349,7 @@ def run(folder, out):
 def main(argv=None):
     arguments = parse_arguments(argv)
     out = arguments.out if arguments.out is not None else arguments.folder / "figures"
-    try:
-        run(arguments.folder, out)
-    except UsageError as error:
-        print(f"plot_sweep.py: {error}", file=sys.stderr)
-        return EXIT_USAGE
-    return 0
+    return exit_code_of("plot_sweep.py", run, arguments.folder, out)
 
 
 if __name__ == "__main__":

@@ -25,12 +25,11 @@ import matplotlib
 
 matplotlib.use("Agg")  # headless: batch machines have no display
 
-import h5py  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from result_file import UsageError, exit_code_of, open_result  # noqa: E402
 
-EXIT_USAGE = 2
 # The reward rows of core/env/reward_rows.h, in their order.
 REWARD_ROWS = ["delivery", "bonus", "early", "violation", "mortality", "proximity", "pickup",
                "claim", "distance_reduction", "progress", "refill", "depot_visit", "move_cost",
@@ -52,16 +51,10 @@ DIAGNOSTICS = {
 }
 
 
-class UsageError(Exception):
-    """Bad input: the message says what and which file; exit code 2."""
-
-
 def read_curve(path):
     """/train/curve of PATH as a frame with at least one row."""
-    if not path.is_file():
-        raise UsageError(f"{path}: no such file")
     try:
-        with h5py.File(path, "r") as file:
+        with open_result(path) as file:
             if "train/curve" not in file:
                 raise UsageError(f"{path}: no /train/curve (not a result of uavmarl train?)")
             curve = pd.DataFrame(file["train/curve"][:])
@@ -176,12 +169,7 @@ def run(path, out):
 def main(argv=None):
     arguments = parse_arguments(argv)
     out = arguments.out if arguments.out is not None else arguments.file.parent
-    try:
-        run(arguments.file, out)
-    except UsageError as error:
-        print(f"plot_train.py: {error}", file=sys.stderr)
-        return EXIT_USAGE
-    return 0
+    return exit_code_of("plot_train.py", run, arguments.file, out)
 
 
 if __name__ == "__main__":
