@@ -78,9 +78,8 @@ void print_report(const sweep::SweepRunResult& result,
     const sweep::CellOutcome& outcome = result.outcomes[i];
     // A batch job's log must show that a requeued task continued rather than restarted.
     if (outcome.resumed_at >= 0) {
-      std::printf("cell %zu (%s) resumed from its checkpoint at iteration %lld\n",
-                  cells[i]->index, cells[i]->key.c_str(),
-                  static_cast<long long>(outcome.resumed_at));
+      std::printf("cell %zu (%s) resumed from its checkpoint at iteration %lld\n", cells[i]->index,
+                  cells[i]->key.c_str(), static_cast<long long>(outcome.resumed_at));
     }
     if (outcome.end == sweep::CellEnd::kFailed) {
       std::fprintf(stderr, "uavmarl: cell %zu (%s) failed: %s\n", cells[i]->index,

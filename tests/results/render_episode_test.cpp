@@ -34,11 +34,11 @@ CommandResult run_render(const std::string& arguments, const std::string& direct
 // Frames of the GIF or MP4 at PATH, counted by Pillow or ffprobe; -1 if unreadable.
 long frame_count(const std::string& path) {
   const std::string count =
-      path.ends_with(".gif")
-          ? "/usr/bin/python3 -c \"from PIL import Image; print(Image.open('" + path +
-                "').n_frames)\""
-          : "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-            "stream=nb_read_frames -of csv=p=0 '" + path + "'";
+      path.ends_with(".gif") ? "/usr/bin/python3 -c \"from PIL import Image; print(Image.open('" +
+                                   path + "').n_frames)\""
+                             : "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                               "stream=nb_read_frames -of csv=p=0 '" +
+                                   path + "'";
   const auto r = test::run_shell(count + " 2>&1");
   if (r.exit_code != 0) return -1;
   char* end = nullptr;
@@ -47,9 +47,7 @@ long frame_count(const std::string& path) {
 }
 
 bool have_ffmpeg() { return test::run_shell("command -v ffmpeg >/dev/null 2>&1").exit_code == 0; }
-bool have_ffprobe() {
-  return test::run_shell("command -v ffprobe >/dev/null 2>&1").exit_code == 0;
-}
+bool have_ffprobe() { return test::run_shell("command -v ffprobe >/dev/null 2>&1").exit_code == 0; }
 
 // The frames drawn for an episode of STEPS steps: states 0, EVERY, 2 EVERY ... and STEPS.
 long expected_frames(int64_t steps, int64_t every) {
@@ -91,8 +89,7 @@ TEST_F(RenderEpisode, WritesAGifWithAFramePerStateAndTheFilesMissionTime) {
   std::snprintf(expected, sizeof expected, "mission time %.1f s", mission_time_s_[1]);
   EXPECT_NE(r.output.find(expected), std::string::npos) << r.output << " expected " << expected;
   for (const auto& entry : fs::directory_iterator(dir_->file("figures"))) {
-    EXPECT_EQ(entry.path().filename().string().find("partial"), std::string::npos)
-        << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find("partial"), std::string::npos) << entry.path();
   }
 }
 
@@ -130,10 +127,8 @@ TEST_F(RenderEpisode, RefusesAnEpisodeThatWasNotRecordedListingTheRecordedOnes) 
 
 TEST_F(RenderEpisode, RefusesBadOptions) {
   const std::pair<std::string, std::string> cases[] = {
-      {"--out bad.png", ".gif or .mp4"},
-      {"--fps 0 --out bad.gif", "--fps"},
-      {"--every zero --out bad.gif", "--every"},
-      {"--dpi 5 --out bad.gif", "--dpi"},
+      {"--out bad.png", ".gif or .mp4"},           {"--fps 0 --out bad.gif", "--fps"},
+      {"--every zero --out bad.gif", "--every"},   {"--dpi 5 --out bad.gif", "--dpi"},
       {"--episode -1 --out bad.gif", "--episode"},
   };
   for (const auto& [options, expected] : cases) {
@@ -146,8 +141,8 @@ TEST_F(RenderEpisode, RefusesBadOptions) {
 }
 
 TEST_F(RenderEpisode, RefusesAnMp4WithoutFfmpegOnPath) {
-  const auto r = run_render("greedy.h5 --out e0-noffmpeg.mp4", dir_->path(),
-                            "PATH=/nonexistent-uavmarl-test");
+  const auto r =
+      run_render("greedy.h5 --out e0-noffmpeg.mp4", dir_->path(), "PATH=/nonexistent-uavmarl-test");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("needs ffmpeg"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_->file("e0-noffmpeg.mp4")));
@@ -173,8 +168,7 @@ TEST(RenderEpisodeRefuses, AFileThatIsNotHdf5) {
 TEST(RenderEpisodeRefuses, AnEvaluationWithoutRecordings) {
   const ScratchDir dir;
   const auto made = test::run_uavmarl(
-      "eval --policy greedy --episodes 1 --mission.max_steps 5 --quiet --out plain.h5",
-      dir.path());
+      "eval --policy greedy --episodes 1 --mission.max_steps 5 --quiet --out plain.h5", dir.path());
   ASSERT_EQ(made.exit_code, 0) << made.output;
   const auto r = run_render("plain.h5 --out x.gif", dir.path());
   EXPECT_EQ(r.exit_code, 2) << r.output;
