@@ -33,10 +33,16 @@ def missing_programs():
     return [p for p in DAEMONS + CLIENTS if shutil.which(p) is None]
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+def free_ports(count):
+    """COUNT distinct TCP ports free on localhost now (held open together while chosen)."""
+    sockets = [socket.socket() for _ in range(count)]
+    try:
+        for s in sockets:
+            s.bind(("127.0.0.1", 0))
+        return [s.getsockname()[1] for s in sockets]
+    finally:
+        for s in sockets:
+            s.close()
 
 
 def processes_of(conf):
@@ -102,7 +108,8 @@ class LocalCluster:
     however the caller ends."""
 
     def __init__(self, cpus=None, start_timeout_s=60.0):
-        self.cpus = cpus or os.cpu_count() or 1
+        # The CPUs this process may use (nproc): never more than slurmd finds in the hardware.
+        self.cpus = cpus or len(os.sched_getaffinity(0))
         self.start_timeout_s = start_timeout_s
         self.root = pathlib.Path(os.environ.get("TMPDIR", "/tmp")).resolve()
         self.node = socket.gethostname().split(".")[0]
@@ -143,12 +150,13 @@ class LocalCluster:
 
     def slurm_conf(self):
         r = self.root
+        controller_port, node_port = free_ports(2)
         return "\n".join([
             "# A one-node test cluster written by tests/slurm/local_cluster.py.",
             "ClusterName=uavmarl-test",
             "SlurmctldHost=localhost",
-            f"SlurmctldPort={free_port()}",
-            f"SlurmdPort={free_port()}",
+            f"SlurmctldPort={controller_port}",
+            f"SlurmdPort={node_port}",
             "SlurmUser=root",
             "SlurmdUser=root",
             "AuthType=auth/munge",
