@@ -32,6 +32,7 @@ import time
 
 import h5py
 
+sys.dont_write_bytecode = True  # a test writes nothing into the source tree
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import local_cluster  # noqa: E402
 import same_results  # noqa: E402
