@@ -21,13 +21,14 @@ ffmpeg; first under a temporary name, renamed when complete.
 
 Exit codes: 0 on success; 2 for bad input (a missing or unreadable file, one without
 recorded episodes, an episode that was not recorded, a bad option value, an output that is
-not .gif or .mp4, an .mp4 without ffmpeg on PATH). Needs Debian's python3-h5py,
+not .gif or .mp4 or cannot be written, an .mp4 without ffmpeg on PATH); 1 if ffmpeg fails. Needs Debian's python3-h5py,
 python3-matplotlib and python3-pil, and ffmpeg for .mp4 (scripts/setup.sh).
 """
 
 import argparse
 import os
 import pathlib
+import subprocess
 import sys
 
 import matplotlib
@@ -42,6 +43,11 @@ from result_file import (UsageError, config_value, exit_code_of, open_result,  #
 
 URGENCY = [("critical", "#d62728"), ("urgent", "#ff7f0e"), ("standard", "#1f77b4")]
 WRITERS = {".gif": "pillow", ".mp4": "ffmpeg"}
+EXIT_FAILED = 1
+
+
+class RenderFailed(Exception):
+    """The input was good but the writer failed; exit code 1."""
 
 
 # ---------------------------------------------------------------------------- reading
@@ -264,27 +270,34 @@ def writer_for(out, fps):
     if not animation.writers.is_available(kind):
         raise UsageError(f"--out {out}: writing .mp4 needs ffmpeg on PATH (Debian: apt-get "
                          "install ffmpeg, as scripts/setup.sh does), or write a .gif")
+    # h264 by that name: matplotlib then rounds the frame to even pixel sizes, which the
+    # encoder's yuv420p needs, and picks yuv420p, which every player reads.
     return animation.PillowWriter(fps=fps) if kind == "pillow" else animation.FFMpegWriter(
-        fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
+        fps=fps, codec="h264")
 
 
 def write_animation(episode, out, fps, every, dpi, trail_steps):
     writer = writer_for(out, fps)
-    out.parent.mkdir(parents=True, exist_ok=True)
     # The writers choose the format by the suffix, so the temporary name keeps it.
     partial = out.with_name(f".{out.stem}.partial{out.suffix}")
     frames = Frames(episode, trail_steps)
     states = frame_states(episode.steps, every)
     try:
+        out.parent.mkdir(parents=True, exist_ok=True)
         with writer.saving(frames.figure, str(partial), dpi):
             for t in states:
                 frames.update(t)
                 writer.grab_frame()
         os.replace(partial, out)
-    except BaseException:
-        partial.unlink(missing_ok=True)
-        raise
+    except OSError as error:
+        raise UsageError(f"--out {out}: cannot write it ({error})") from error
+    except subprocess.CalledProcessError as error:
+        raise RenderFailed(f"{out}: ffmpeg failed (exit {error.returncode})") from error
     finally:
+        try:
+            partial.unlink(missing_ok=True)
+        except OSError:  # its folder could not be made: there is no partial file
+            pass
         plt.close(frames.figure)
     return len(states)
 
@@ -348,7 +361,11 @@ def run(arguments):
 
 
 def main(argv=None):
-    return exit_code_of("render_episode.py", run, parse_arguments(argv))
+    try:
+        return exit_code_of("render_episode.py", run, parse_arguments(argv))
+    except RenderFailed as error:
+        print(f"render_episode.py: {error}", file=sys.stderr)
+        return EXIT_FAILED
 
 
 if __name__ == "__main__":

@@ -2,8 +2,8 @@
 // (greedy on the built-in Brussels scenario, short episodes) it writes a GIF with one frame
 // per recorded state (the reset, every --every-th step, the final state) and an MP4 with
 // the same frames, and its mission time agrees with the file's; a missing, non-HDF5 or
-// unrecorded file, an episode that was not recorded, a bad option and an .mp4 without
-// ffmpeg exit 2 with a message that names them, and leave no output behind.
+// unrecorded file, an episode that was not recorded, a bad option, an unwritable output and
+// an .mp4 without ffmpeg exit 2 with a message that names them, and leave no output behind.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,7 +107,8 @@ TEST_F(RenderEpisode, DefaultsToEpisodeZeroBesideTheFile) {
 
 TEST_F(RenderEpisode, WritesAnMp4WithFfmpeg) {
   if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg is not installed";
-  const auto r = run_render("greedy.h5 --out e0.mp4 --dpi 40 --fps 10", dir_->path());
+  // 75 dpi makes 787.5 x 525 pixels: odd sizes, which the encoder cannot take as they are.
+  const auto r = run_render("greedy.h5 --out e0.mp4 --dpi 75 --fps 10", dir_->path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string mp4 = dir_->file("e0.mp4");
   ASSERT_TRUE(fs::exists(mp4)) << r.output;
@@ -129,7 +130,7 @@ TEST_F(RenderEpisode, RefusesBadOptions) {
   const std::pair<std::string, std::string> cases[] = {
       {"--out bad.png", ".gif or .mp4"},           {"--fps 0 --out bad.gif", "--fps"},
       {"--every zero --out bad.gif", "--every"},   {"--dpi 5 --out bad.gif", "--dpi"},
-      {"--episode -1 --out bad.gif", "--episode"},
+      {"--episode -1 --out bad.gif", "--episode"}, {"--out greedy.h5/bad.gif", "cannot write it"},
   };
   for (const auto& [options, expected] : cases) {
     const auto r = run_render("greedy.h5 " + options, dir_->path());
