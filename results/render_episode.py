@@ -42,6 +42,9 @@ from result_file import (UsageError, config_value, exit_code_of, open_result,  #
                          read_config)
 
 URGENCY = [("critical", "#d62728"), ("urgent", "#ff7f0e"), ("standard", "#1f77b4")]
+# UAV colours: tab10 without the urgency colours' red, orange and blue, so that a UAV's
+# trail is never mistaken for a task; they repeat beyond seven UAVs (the panel has the ids).
+UAV_COLOURS = [plt.get_cmap("tab10")(k) for k in (4, 5, 6, 7, 8, 9, 2)]
 WRITERS = {".gif": "pillow", ".mp4": "ffmpeg"}
 EXIT_FAILED = 1
 
@@ -145,8 +148,7 @@ class Frames:
         self.draw_grid()
         self.draw_facilities()
         fleet = self.e.positions.shape[1]
-        palette = plt.get_cmap("tab10")
-        self.colours = [palette(i % 10) for i in range(fleet)]
+        self.colours = [UAV_COLOURS[i % len(UAV_COLOURS)] for i in range(fleet)]
         self.trails = [self.map.plot([], [], "-", color=self.colours[i], alpha=0.45,
                                      linewidth=2.0, zorder=3)[0] for i in range(fleet)]
         self.uavs = self.map.scatter(np.zeros(fleet), np.zeros(fleet), s=120, zorder=5,
