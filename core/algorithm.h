@@ -62,6 +62,9 @@ class Algorithm {
 struct AlgorithmEntry {
   std::string name;
   std::string description;
+  // The section of the algorithm's own keys ("ppo_lstm" for ppo-lstm): every key
+  // declare_keys declares is SECTION.key, so tuning one algorithm never changes another.
+  std::string key_section;
   std::function<void(config::Schema&)> declare_keys;
   std::function<std::unique_ptr<Algorithm>(const TrainContext&)> make;
   std::string origin;

@@ -46,9 +46,33 @@ std::vector<const Entry*> entries_of(const std::map<std::string, Entry>& table) 
   return entries;
 }
 
+// An algorithm's keys all lie in its own section, which must not be one the product's
+// commands own: a key then means one thing in every stored configuration.
+void check_key_section(const AlgorithmEntry& entry, const std::string& origin) {
+  const std::string who = "algorithm '" + entry.name + "' from " + origin;
+  if (!entry.declare_keys) return;
+  if (entry.key_section.empty()) throw UsageError(who + " declares keys but names no key section");
+  for (const char* taken : {"run", "eval", "train", "bench", "sweep", "serve", "nn"}) {
+    if (entry.key_section == taken) {
+      throw UsageError(who + " takes the section '" + entry.key_section +
+                       "', which uavmarl's own keys use");
+    }
+  }
+  config::Schema schema;
+  entry.declare_keys(schema);
+  const std::string prefix = entry.key_section + ".";
+  for (const config::KeySpec& spec : schema.keys()) {
+    if (!spec.name.starts_with(prefix)) {
+      throw UsageError(who + " declares '" + spec.name + "' outside its key section '" +
+                       entry.key_section + "'");
+    }
+  }
+}
+
 }  // namespace
 
 void Registry::add_algorithm(AlgorithmEntry entry) {
+  check_key_section(entry, current_origin_);
   add_entry(algorithms_, std::move(entry), current_origin_, "algorithm");
 }
 

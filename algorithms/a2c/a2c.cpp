@@ -4,14 +4,14 @@
 
 #include "algorithms/common/actor_critic.h"
 #include "algorithms/common/net_policy.h"
+#include "core/checkpoint/parameter_io.h"
+#include "core/checkpoint/rng_io.h"
 #include "core/checkpoint/vec_env_state.h"
 #include "core/io/array.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
-#include "core/checkpoint/parameter_io.h"
 #include "core/nn/precision.h"
 #include "core/registry.h"
-#include "core/checkpoint/rng_io.h"
 #include "core/train/shaping_gamma.h"
 
 namespace uavmarl {
@@ -113,6 +113,7 @@ std::unique_ptr<Policy> A2c::make_policy(bool stochastic) const {
 void register_a2c(Registry& registry) {
   registry.add_algorithm({"a2c",
                           "A2C, synchronous, separate actor and critic MLPs (RLlib defaults)",
+                          "a2c",
                           declare_a2c_keys,
                           [](const TrainContext& c) { return std::make_unique<A2c>(c); },
                           {}});

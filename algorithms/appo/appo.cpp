@@ -3,9 +3,9 @@
 #include "algorithms/appo/appo_loss.h"
 #include "algorithms/common/weight_broadcast.h"
 #include "algorithms/ppo/ppo_loss.h"  // adapt_kl_coeff
+#include "core/checkpoint/parameter_io.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
-#include "core/checkpoint/parameter_io.h"
 #include "core/registry.h"
 
 namespace uavmarl {
@@ -85,6 +85,7 @@ void register_appo(Registry& registry) {
   registry.add_algorithm({"appo",
                           "APPO: IMPALA with a clipped surrogate and a target network (RLlib "
                           "defaults)",
+                          "appo",
                           declare_appo_keys,
                           [](const TrainContext& c) { return std::make_unique<Appo>(c); },
                           {}});

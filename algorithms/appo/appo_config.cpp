@@ -1,32 +1,44 @@
 #include "algorithms/appo/appo_config.h"
 
+#include "core/config/field_binding.h"
+
 #include "algorithms/impala/impala_config.h"
 
 namespace uavmarl {
 
-void declare_appo_keys(config::Schema& schema) {
+namespace {
+
+const config::FieldBindings<AppoConfig>& appo_bindings() {
   using namespace config;
-  declare_impala_keys(schema, "appo");
-  schema.add(real_key("appo.clip_param", 0.4, "", "Surrogate clip epsilon").above(0));
-  schema.add(integer_key("appo.target_update_freq", 1, "updates",
+  static const FieldBindings<AppoConfig> b = [] {
+    FieldBindings<AppoConfig> b;
+    b.bind(real_field("clip_param", "", "Surrogate clip epsilon").above(0),
+           &AppoConfig::clip_param);
+    b.bind(integer_field("target_update_freq", "updates",
                          "Learner updates between copies of the policy into the target network")
-                 .at_least(1));
-  schema.add(bool_key("appo.use_kl_loss", false,
-                      "Add kl_coeff KL(target || policy) to the loss, kl_coeff adapted"));
-  schema.add(
-      real_key("appo.kl_coeff", 1.0, "", "Initial KL coefficient (use_kl_loss)").at_least(0));
-  schema.add(
-      real_key("appo.kl_target", 0.01, "", "KL target of the coefficient's adaptation").above(0));
+               .at_least(1),
+           &AppoConfig::target_update_freq);
+    b.bind(bool_field("use_kl_loss",
+                      "Add kl_coeff KL(target || policy) to the loss, kl_coeff adapted"),
+           &AppoConfig::use_kl_loss);
+    b.bind(real_field("kl_coeff", "", "Initial KL coefficient (use_kl_loss)").at_least(0),
+           &AppoConfig::kl_coeff);
+    b.bind(real_field("kl_target", "", "KL target of the coefficient's adaptation").above(0),
+           &AppoConfig::kl_target);
+    return b;
+  }();
+  return b;
+}
+
+}  // namespace
+
+void declare_appo_keys(config::Schema& schema) {
+  declare_impala_keys(schema, "appo");
+  appo_bindings().declare(schema, "appo", AppoConfig{});
 }
 
 AppoConfig appo_config_from(const config::Config& config) {
-  AppoConfig c;
-  c.clip_param = config.get_real("appo.clip_param");
-  c.target_update_freq = config.get_int("appo.target_update_freq");
-  c.use_kl_loss = config.get_bool("appo.use_kl_loss");
-  c.kl_coeff = config.get_real("appo.kl_coeff");
-  c.kl_target = config.get_real("appo.kl_target");
-  return c;
+  return appo_bindings().read(config, "appo");
 }
 
 }  // namespace uavmarl

@@ -4,11 +4,11 @@
 #include <cstring>
 
 #include "algorithms/common/step_end.h"
+#include "core/checkpoint/rng_io.h"
 #include "core/checkpoint/vec_env_state.h"
 #include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/group.h"
-#include "core/checkpoint/rng_io.h"
 
 namespace uavmarl {
 

@@ -6,11 +6,11 @@
 
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/vtrace.h"
+#include "core/checkpoint/parameter_io.h"
 #include "core/error.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
-#include "core/checkpoint/parameter_io.h"
 #include "core/registry.h"
 #include "core/train/shaping_gamma.h"
 
@@ -239,6 +239,7 @@ std::unique_ptr<Policy> Impala::make_policy(bool stochastic) const {
 void register_impala(Registry& registry) {
   registry.add_algorithm({"impala",
                           "IMPALA: asynchronous actors, V-trace learner (RLlib defaults)",
+                          "impala",
                           [](config::Schema& schema) { declare_impala_keys(schema, "impala"); },
                           [](const TrainContext& c) { return std::make_unique<Impala>(c); },
                           {}});

@@ -22,6 +22,7 @@ void register_mappo(Registry& registry) {
   registry.add_algorithm(
       {"mappo",
        "MAPPO: PPO with a centralised critic on observation + global state (not in the paper)",
+       "mappo",
        declare_mappo_keys,
        [](const TrainContext& c) {
          PpoVariant variant;

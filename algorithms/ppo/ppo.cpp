@@ -10,17 +10,17 @@
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/shared_trunk_net.h"
 #include "algorithms/ppo/ppo_loss.h"
-#include "core/env/global_state.h"
+#include "core/checkpoint/parameter_io.h"
+#include "core/checkpoint/rng_io.h"
 #include "core/checkpoint/vec_env_state.h"
+#include "core/env/global_state.h"
 #include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
-#include "core/checkpoint/parameter_io.h"
 #include "core/nn/precision.h"
 #include "core/registry.h"
-#include "core/checkpoint/rng_io.h"
 #include "core/train/shaping_gamma.h"
 
 namespace uavmarl {
@@ -230,11 +230,13 @@ void register_ppo(Registry& registry) {
   registry.add_algorithm(
       {"ppo",
        "PPO, separate actor and critic MLPs (RLlib defaults but for 7 keys: README)",
+       "ppo",
        [](config::Schema& schema) { declare_ppo_keys(schema); },
        [](const TrainContext& c) { return std::make_unique<Ppo>(c); },
        {}});
   registry.add_algorithm({"ppo-large",
                           "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
+                          "ppo_large",
                           [](config::Schema& schema) {
                             PpoConfig defaults = rllib_ppo_defaults();
                             defaults.hidden = {512, 512, 256};

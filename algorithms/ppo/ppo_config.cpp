@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "core/config/field_binding.h"
 #include "core/config/value_text.h"
 
 namespace uavmarl {
@@ -26,74 +27,74 @@ std::string rllib_note(double value, double rllib) {
 }
 }  // namespace
 
-void declare_ppo_keys(config::Schema& schema, const std::string& section, const PpoConfig& d,
-                      const std::string& hidden_help) {
+namespace {
+
+// Every PPO key of a variant whose defaults are D (the help names RLlib's value where D
+// departs from it); HIDDEN_HELP describes its network.
+config::FieldBindings<PpoConfig> ppo_bindings(const PpoConfig& d, const std::string& hidden_help) {
   using namespace config;
   const PpoConfig r = rllib_ppo_defaults();
-  const auto key = [&](const char* name) { return section + "." + name; };
-  schema.add(real_key(key("lr"), d.lr, "",
-                      "Adam learning rate" + rllib_note(d.lr, r.lr) + "; the paper: 3e-4")
-                 .above(0));
-  schema.add(real_key(key("gamma"), d.gamma, "", "Discount").in_range(0, 1));
-  schema.add(real_key(key("lambda"), d.lambda, "", "GAE lambda" + rllib_note(d.lambda, r.lambda))
-                 .in_range(0, 1));
-  schema.add(count_key(key("train_batch_size"), d.train_batch_size, "steps",
-                       "Steps per iteration, counted as train.count_steps_by" +
-                           rllib_note(double(d.train_batch_size), double(r.train_batch_size)))
-                 .at_least(1));
-  schema.add(integer_key(key("minibatch_size"), d.minibatch_size, "samples",
-                         "SGD minibatch" + rllib_note(d.minibatch_size, r.minibatch_size))
-                 .at_least(1));
-  schema.add(integer_key(key("minibatch_shards"), d.minibatch_shards, "parts",
-                         "Parts of each minibatch whose gradients are computed in parallel and "
-                         "summed (logical, like train.workers: results depend on it, not on "
-                         "--threads; not an RLlib key; ppo and ppo-large, not ppo-lstm)")
-                 .at_least(1));
-  schema.add(integer_key(key("num_epochs"), d.num_epochs, "epochs",
-                         "SGD passes over each batch" + rllib_note(d.num_epochs, r.num_epochs))
-                 .at_least(1));
-  schema.add(real_key(key("clip_param"), d.clip_param, "", "Surrogate clip epsilon").above(0));
-  schema.add(real_key(key("vf_clip_param"), d.vf_clip_param, "",
-                      "Squared value error is clamped to [0, vf_clip_param]; 0 = no clamp" +
-                          rllib_note(d.vf_clip_param, r.vf_clip_param))
-                 .at_least(0));
-  schema.add(real_key(key("vf_loss_coeff"), d.vf_loss_coeff, "", "Value loss weight").at_least(0));
-  schema.add(real_key(key("entropy_coeff"), d.entropy_coeff, "",
-                      "Entropy bonus weight" + rllib_note(d.entropy_coeff, r.entropy_coeff))
-                 .at_least(0));
-  schema.add(
-      real_key(key("kl_coeff"), d.kl_coeff, "", "Initial KL penalty coefficient").at_least(0));
-  schema.add(
-      real_key(key("kl_target"), d.kl_target, "", "KL target of the coefficient's adaptation")
-          .above(0));
-  schema.add(real_key(key("grad_clip"), d.grad_clip, "", "Global-norm gradient clip; 0 = none")
-                 .at_least(0));
-  schema.add(integer_key(key("rollout_fragment_length"), d.rollout_fragment_length, "steps",
-                         "Steps per environment per iteration; 0 = batch / environments")
-                 .at_least(0));
-  schema.add(string_key(key("hidden"), format_hidden_sizes(d.hidden), hidden_help));
+  FieldBindings<PpoConfig> b;
+  b.bind(real_field("lr", "", "Adam learning rate" + rllib_note(d.lr, r.lr) + "; the paper: 3e-4")
+             .above(0),
+         &PpoConfig::lr);
+  b.bind(real_field("gamma", "", "Discount").in_range(0, 1), &PpoConfig::gamma);
+  b.bind(real_field("lambda", "", "GAE lambda" + rllib_note(d.lambda, r.lambda)).in_range(0, 1),
+         &PpoConfig::lambda);
+  b.bind(count_field("train_batch_size", "steps",
+                     "Steps per iteration, counted as train.count_steps_by" +
+                         rllib_note(double(d.train_batch_size), double(r.train_batch_size)))
+             .at_least(1),
+         &PpoConfig::train_batch_size);
+  b.bind(integer_field("minibatch_size", "samples",
+                       "SGD minibatch" + rllib_note(d.minibatch_size, r.minibatch_size))
+             .at_least(1),
+         &PpoConfig::minibatch_size);
+  b.bind(integer_field("minibatch_shards", "parts",
+                       "Parts of each minibatch whose gradients are computed in parallel and "
+                       "summed (logical, like train.workers: results depend on it, not on "
+                       "--threads; not an RLlib key; ppo and ppo-large, not ppo-lstm)")
+             .at_least(1),
+         &PpoConfig::minibatch_shards);
+  b.bind(integer_field("num_epochs", "epochs",
+                       "SGD passes over each batch" + rllib_note(d.num_epochs, r.num_epochs))
+             .at_least(1),
+         &PpoConfig::num_epochs);
+  b.bind(real_field("clip_param", "", "Surrogate clip epsilon").above(0), &PpoConfig::clip_param);
+  b.bind(real_field("vf_clip_param", "",
+                    "Squared value error is clamped to [0, vf_clip_param]; 0 = no clamp" +
+                        rllib_note(d.vf_clip_param, r.vf_clip_param))
+             .at_least(0),
+         &PpoConfig::vf_clip_param);
+  b.bind(real_field("vf_loss_coeff", "", "Value loss weight").at_least(0),
+         &PpoConfig::vf_loss_coeff);
+  b.bind(real_field("entropy_coeff", "",
+                    "Entropy bonus weight" + rllib_note(d.entropy_coeff, r.entropy_coeff))
+             .at_least(0),
+         &PpoConfig::entropy_coeff);
+  b.bind(real_field("kl_coeff", "", "Initial KL penalty coefficient").at_least(0),
+         &PpoConfig::kl_coeff);
+  b.bind(real_field("kl_target", "", "KL target of the coefficient's adaptation").above(0),
+         &PpoConfig::kl_target);
+  b.bind(real_field("grad_clip", "", "Global-norm gradient clip; 0 = none").at_least(0),
+         &PpoConfig::grad_clip);
+  b.bind(integer_field("rollout_fragment_length", "steps",
+                       "Steps per environment per iteration; 0 = batch / environments")
+             .at_least(0),
+         &PpoConfig::rollout_fragment_length);
+  b.bind(string_field("hidden", hidden_help), &PpoConfig::hidden, HiddenSizesCodec{});
+  return b;
+}
+
+}  // namespace
+
+void declare_ppo_keys(config::Schema& schema, const std::string& section, const PpoConfig& d,
+                      const std::string& hidden_help) {
+  ppo_bindings(d, hidden_help).declare(schema, section, d);
 }
 
 PpoConfig ppo_config_from(const config::Config& config, const std::string& section) {
-  const auto key = [&](const char* name) { return section + "." + name; };
-  PpoConfig c;
-  c.lr = config.get_real(key("lr"));
-  c.gamma = config.get_real(key("gamma"));
-  c.lambda = config.get_real(key("lambda"));
-  c.train_batch_size = config.get_count(key("train_batch_size"));
-  c.minibatch_size = config.get_int(key("minibatch_size"));
-  c.minibatch_shards = config.get_int(key("minibatch_shards"));
-  c.num_epochs = config.get_int(key("num_epochs"));
-  c.clip_param = config.get_real(key("clip_param"));
-  c.vf_clip_param = config.get_real(key("vf_clip_param"));
-  c.vf_loss_coeff = config.get_real(key("vf_loss_coeff"));
-  c.entropy_coeff = config.get_real(key("entropy_coeff"));
-  c.kl_coeff = config.get_real(key("kl_coeff"));
-  c.kl_target = config.get_real(key("kl_target"));
-  c.grad_clip = config.get_real(key("grad_clip"));
-  c.rollout_fragment_length = config.get_int(key("rollout_fragment_length"));
-  c.hidden = parse_hidden_sizes(config.get_string(key("hidden")), key("hidden"));
-  return c;
+  return ppo_bindings(PpoConfig{}, "").read(config, section);
 }
 
 void declare_ppo_keys(config::Schema& schema) {

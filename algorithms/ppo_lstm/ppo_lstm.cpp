@@ -6,15 +6,15 @@
 
 #include "algorithms/ppo/ppo_loss.h"
 #include "algorithms/ppo_lstm/lstm_policy.h"
+#include "core/checkpoint/parameter_io.h"
+#include "core/checkpoint/rng_io.h"
 #include "core/checkpoint/vec_env_state.h"
 #include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
-#include "core/checkpoint/parameter_io.h"
 #include "core/registry.h"
-#include "core/checkpoint/rng_io.h"
 #include "core/train/shaping_gamma.h"
 
 namespace uavmarl {
@@ -255,6 +255,7 @@ void register_ppo_lstm(Registry& registry) {
   registry.add_algorithm({"ppo-lstm",
                           "PPO, dense trunk then an LSTM shared by the policy and value heads "
                           "(RLlib use_lstm)",
+                          "ppo_lstm",
                           declare_ppo_lstm_keys,
                           [](const TrainContext& c) { return std::make_unique<PpoLstm>(c); },
                           {}});

@@ -60,7 +60,7 @@ config::Config make_config(const std::string& ini_text) {
 }
 
 // The tiny world with small batches and networks, for whichever of these keys the
-// algorithm declares (sections are the algorithm's name with '-' as '_').
+// algorithm declares in its key section.
 config::Config small_config(const std::string& algorithm) {
   config::Config config = make_config(
       "[grid]\nwidth = 10\nheight = 10\n[scenario]\ndepots = 1\nclinics = 2\n"
@@ -70,8 +70,7 @@ config::Config small_config(const std::string& algorithm) {
              std::string(UAVMARL_SOURCE_DIR) + "/tests/algorithms/data/tiny_scenario.csv",
              "conformance");
   config.set("train.algo", algorithm, "conformance");
-  std::string section = algorithm;
-  for (char& c : section) c = c == '-' ? '_' : c;
+  const std::string section = registry().algorithm(algorithm).key_section;
   const std::pair<const char*, const char*> small[] = {
       {"train_batch_size", "100"}, {"minibatch_size", "25"}, {"num_epochs", "2"},
       {"hidden", "16,16"},         {"cell_size", "8"},       {"rollout_fragment_length", "25"}};
