@@ -7,14 +7,14 @@
 #include "cli/options.h"
 #include "core/config/schema.h"
 #include "core/registry.h"
+#include "core/run/run_schema.h"
 
 namespace uavmarl::cli {
 
 Registry& registry_for(const Args& args);
 
-// run.*, eval.*, train.*, the environment's keys and every registered algorithm's keys:
-// train and eval share them, since a checkpoint's stored configuration names them all.
-config::Schema run_schema(const Registry& registry);
+// The schema of the commands that run episodes (core/run/run_schema.h).
+using uavmarl::run_schema;
 
 // --overwrite, as train and eval offer it.
 SwitchOption overwrite_switch();
