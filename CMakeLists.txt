@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 option(UAVMARL_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
 option(UAVMARL_TESTS "Build the GoogleTest suite" ON)
+option(UAVMARL_PYTHON "Build the Python module (plugins/python/) when pybind11 is found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

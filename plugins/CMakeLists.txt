@@ -16,3 +16,6 @@ endfunction()
 uavmarl_add_plugin(uavmarl_random random/random_policy.cpp)
 uavmarl_add_plugin(uavmarl_greedy greedy/greedy_policy.cpp greedy/greedy_dispatch.cpp)
 add_custom_target(uavmarl_default_plugins DEPENDS uavmarl_random uavmarl_greedy)
+
+# The Python module: uavmarl plugged into Python (python/CMakeLists.txt).
+add_subdirectory(python)

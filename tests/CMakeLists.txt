@@ -23,3 +23,23 @@ foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)
     OUTPUT_NAME ${fixture} PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
   add_dependencies(uavmarl_tests test_plugin_${fixture})
 endforeach()
+
+# The Python module's tests (tests/python/test_*.py), one ctest test per file, run with the
+# interpreter the module was built for on the package in <build>/python. Without the module
+# (UAVMARL_PYTHON=OFF, or pybind11 missing) each one reports itself skipped.
+file(GLOB UAVMARL_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+get_property(UAVMARL_PYTHON_INTERPRETER GLOBAL PROPERTY UAVMARL_PYTHON_INTERPRETER)
+foreach(test_file ${UAVMARL_PYTHON_TESTS})
+  get_filename_component(test_module ${test_file} NAME_WE)
+  if(TARGET uavmarl_python)
+    add_test(NAME python.${test_module}
+             COMMAND ${UAVMARL_PYTHON_INTERPRETER} -m unittest -v ${test_module}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${test_module} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;UAVMARL_BINARY=$<TARGET_FILE:uavmarl>;UAVMARL_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  else()
+    add_test(NAME python.${test_module}
+             COMMAND sh -c "echo 'skipped: the Python module was not built'; exit 77")
+    set_tests_properties(python.${test_module} PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endforeach()

@@ -1,0 +1,102 @@
+// _uavmarl.Policy (batch_policy.h) for Python: act on a batch's state, or on observation
+// arrays of shape (N, D) or (E, N, D); actions come back as int8 arrays, into OUT when given.
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+
+#include "core/config/config.h"
+#include "plugins/python/batch_policy.h"
+#include "plugins/python/bindings.h"
+#include "plugins/python/module_registry.h"
+
+namespace uavmarl::python {
+namespace {
+
+// OUT if given (int8, C-contiguous, of SHAPE), else a new array of SHAPE.
+py::array_t<int8_t> actions_out(const std::optional<py::array>& out,
+                                const std::vector<py::ssize_t>& shape) {
+  if (!out) return py::array_t<int8_t>(shape);
+  const bool fits = py::isinstance<py::array_t<int8_t>>(*out) &&
+                    (out->flags() & py::array::c_style) && out->writeable() &&
+                    out->ndim() == static_cast<py::ssize_t>(shape.size()) &&
+                    std::equal(shape.begin(), shape.end(), out->shape());
+  if (!fits) {
+    std::string expected;
+    for (const auto d : shape) expected += (expected.empty() ? "" : ", ") + std::to_string(d);
+    throw py::value_error("out: expected a writeable C-contiguous int8 array of shape (" +
+                          expected + (shape.size() == 1 ? ",)" : ")"));
+  }
+  return py::reinterpret_borrow<py::array_t<int8_t>>(*out);
+}
+
+py::array_t<int8_t> act_env(BatchPolicy& policy, const BatchEnv& batch, bool stochastic,
+                            const std::optional<py::array>& out, bool squeeze) {
+  std::vector<py::ssize_t> shape = {batch.num_envs(), batch.fleet_size()};
+  if (squeeze) shape.erase(shape.begin());
+  py::array_t<int8_t> actions = actions_out(out, shape);
+  int8_t* destination = actions.mutable_data();
+  {
+    py::gil_scoped_release unlocked;
+    const std::span<const int8_t> chosen = policy.act_env(batch, stochastic);
+    std::copy(chosen.begin(), chosen.end(), destination);
+  }
+  return actions;
+}
+
+py::array_t<int8_t> act(BatchPolicy& policy, const py::object& given, bool deterministic,
+                        const std::optional<py::array>& out) {
+  using Floats = py::array_t<float, py::array::c_style | py::array::forcecast>;
+  const Floats observations = Floats::ensure(given);
+  if (!observations || (observations.ndim() != 2 && observations.ndim() != 3)) {
+    throw py::value_error("observations: expected a float32 array of shape (N, D) or (E, N, D)");
+  }
+  const bool batched = observations.ndim() == 3;
+  const py::ssize_t rows = batched ? observations.shape(0) : 1;
+  const py::ssize_t fleet = observations.shape(batched ? 1 : 0);
+  const py::ssize_t size = observations.shape(batched ? 2 : 1);
+  std::vector<py::ssize_t> shape = {rows, fleet};
+  if (!batched) shape.erase(shape.begin());
+  py::array_t<int8_t> actions = actions_out(out, shape);
+  int8_t* destination = actions.mutable_data();
+  {
+    py::gil_scoped_release unlocked;
+    policy.act_observations(observations.data(), static_cast<int>(rows), static_cast<int>(fleet),
+                            static_cast<int>(size), destination, !deterministic);
+  }
+  return actions;
+}
+
+}  // namespace
+
+void bind_policy(py::module_& module) {
+  py::class_<BatchPolicy>(module, "Policy")
+      .def_static(
+          "from_checkpoint",
+          [](const std::string& path, const config::Config& config) {
+            return BatchPolicy::from_checkpoint(path, module_registry(), config);
+          },
+          py::arg("path"), py::arg("config"))
+      .def_static(
+          "heuristic",
+          [](const std::string& name) { return BatchPolicy::heuristic(name, module_registry()); },
+          py::arg("name"))
+      .def_property_readonly("name", &BatchPolicy::name)
+      .def_property_readonly("reads_state", &BatchPolicy::reads_state)
+      .def_property_readonly("fleet_size",
+                             [](const BatchPolicy& p) -> std::optional<int> {
+                               if (!p.env_config()) return std::nullopt;
+                               return p.env_config()->fleet_size;
+                             })
+      .def_property_readonly("observation_size",
+                             [](const BatchPolicy& p) -> std::optional<int> {
+                               if (!p.env_config()) return std::nullopt;
+                               return Env::observation_size(*p.env_config());
+                             })
+      .def("act_env", &act_env, py::arg("batch"), py::arg("stochastic"), py::arg("out"),
+           py::arg("squeeze"))
+      .def("act", &act, py::arg("observations"), py::arg("deterministic"), py::arg("out"))
+      .def("reset", &BatchPolicy::reset, py::arg("seed"));
+}
+
+}  // namespace uavmarl::python
