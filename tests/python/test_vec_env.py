@@ -1,6 +1,7 @@
 """uavmarl.VecEnv: numpy arrays owned by the C++ side, written in place (the same memory
 every step), actions as int8 or int64, auto-reset, seeds and threads."""
 
+import tracemalloc
 import unittest
 
 import numpy as np
@@ -71,6 +72,33 @@ class Buffers(unittest.TestCase):
         for a in arrays + (envs.final_observations,):
             self.assertFalse(a.flags.writeable)
             self.assertFalse(a.flags.owndata)
+
+    def test_stepping_allocates_no_python_memory(self):
+        # tracemalloc sees every Python object and numpy buffer: a step that made a new
+        # array, a copy or a tuple would raise the peak above where it started.
+        envs = uavmarl.VecEnv(8, support.tiny_config(), seed=2)
+        rng = np.random.default_rng(1)
+        tables = {dtype: rng.integers(0, 5, size=(64, 8, 2)).astype(dtype)
+                  for dtype in (np.int8, np.int64)}
+        policy = uavmarl.Policy.heuristic("random")
+        out = np.zeros((8, 2), np.int8)
+        for dtype, table in tables.items():
+            rows = [table[t] for t in range(len(table))]  # the views, made beforehand
+            for actions in rows:
+                envs.step(actions)
+            tracemalloc.start()
+            try:
+                start, _ = tracemalloc.get_traced_memory()
+                for _ in range(4):  # 256 steps, through several auto-resets
+                    for actions in rows:
+                        envs.step(actions)
+                for _ in range(64):
+                    envs.step(policy.act_env(envs, out=out))
+                current, peak = tracemalloc.get_traced_memory()
+            finally:
+                tracemalloc.stop()
+            self.assertLess(peak - start, 160, dtype)  # bytes: the loops' iterators, no array
+            self.assertLessEqual(current, start + 64, dtype)
 
     def test_views_keep_the_buffers_alive(self):
         envs = uavmarl.VecEnv(2, support.tiny_config(), seed=3)
