@@ -7,7 +7,8 @@ default 8) on the built-in Brussels scenario with uniform random actions drawn b
 observations included, for --steps steps per measurement after a quarter of that as
 warm-up. Rounds alternate the two (`uavmarl bench env --threads 1`, then the Python loop
 on one thread), so a neighbour's load falls on both alike; each prints its median of
---repeats measurements, and the summary gives the medians over rounds and their ratio.
+--repeats measurements, and the summary gives the medians over rounds, their ratio and the
+median of the rounds' own ratios; the target counts as met when both reach it.
 
     PYTHONPATH=build/python /usr/bin/python3 experiments/python/bench_batched.py
 """
@@ -35,7 +36,7 @@ def parse_args(argv):
     p.add_argument("--envs", type=int, default=64, help="environments stepped together, E")
     p.add_argument("--steps", type=int, default=4000, help="steps per measurement")
     p.add_argument("--repeats", type=int, default=5, help="measurements per round")
-    p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--rounds", type=int, default=5)
     p.add_argument("--target", type=float, default=0.70,
                    help="the ratio to report as met or not (issue 11: 0.70)")
     args = p.parse_args(argv)
@@ -99,9 +100,13 @@ def main(argv):
                   f"agent-steps/s  ratio {python[-1] / native[-1]:.3f}", flush=True)
     native_median, python_median_value = statistics.median(native), statistics.median(python)
     ratio = python_median_value / native_median
-    print(f"bench env (C++, 1 thread):   {native_median:,.0f} agent-steps/s")
-    print(f"uavmarl.VecEnv (Python):     {python_median_value:,.0f} agent-steps/s")
-    print(f"ratio: {ratio:.3f} (target {args.target:.2f}: {'met' if ratio >= args.target else 'not met'})")
+    # A neighbour's burst can fall on one side of a round; the ratio within rounds is the
+    # steadier figure on a shared machine.
+    round_ratio = statistics.median(p / n for p, n in zip(python, native))
+    print(f"bench env (C++, 1 thread):   {native_median:,.0f} agent-steps/s (median of rounds)")
+    print(f"uavmarl.VecEnv (Python):     {python_median_value:,.0f} agent-steps/s (median of rounds)")
+    print(f"ratio of the medians: {ratio:.3f}; median of the rounds' ratios: {round_ratio:.3f} "
+          f"(target {args.target:.2f}: {'met' if min(ratio, round_ratio) >= args.target else 'not met'})")
     return 0
 
 

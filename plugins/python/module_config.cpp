@@ -4,6 +4,7 @@
 
 #include "core/config/ini_source.h"
 #include "core/config/presets.h"
+#include "core/config/value_text.h"
 #include "core/env/env_keys.h"
 #include "core/env/scenario.h"
 #include "core/error.h"
@@ -39,6 +40,12 @@ config::Config stored_config(const Registry& registry, const std::string& path) 
     return config;
   }
   config::apply_ini_text(config, text, path + ":config");
+  // As `uavmarl eval --checkpoint` with no --nn.precision: the weights are fp32 masters,
+  // and a run trained in bf16 acts in the evaluating default (core/train/checkpoint_policy.h).
+  if (const config::KeySpec* precision = config.schema().find("nn.precision")) {
+    config.set(precision->name, config::format_value(precision->default_value, precision->type),
+               config::kDefaultOrigin);
+  }
   return config;
 }
 

@@ -29,8 +29,9 @@ struct ConfigLayers {
 config::Config make_config(const Registry& registry, const ConfigLayers& layers);
 
 // The configuration stored in a result file's `config` attribute (the run it came from),
-// or every key at its default when PATH holds none: loading the checkpoint then reports
-// what is wrong with the file, in `uavmarl eval --checkpoint`'s words.
+// nn.precision at its default as `uavmarl eval` would act; or every key at its default when
+// PATH holds none: loading the checkpoint then reports what is wrong with the file, in
+// `uavmarl eval --checkpoint`'s words.
 config::Config stored_config(const Registry& registry, const std::string& path);
 
 }  // namespace uavmarl::python
