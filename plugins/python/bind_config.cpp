@@ -36,7 +36,16 @@ void bind_config(py::module_& module) {
            "\"overrides\".")
       .def("to_ini", &config::Config::to_ini, py::arg("with_comments") = true,
            "The whole configuration as INI text, as result files store it.")
-      .def("__eq__", [](const config::Config& a, const config::Config& b) { return a == b; });
+      .def("__eq__", [](const config::Config& a, const config::Config& b) { return a == b; })
+      .def("__repr__", [](const config::Config& c) {
+        // The keys that differ from their defaults: what makes this configuration this one.
+        std::string given;
+        for (const auto& key : c.schema().key_names()) {
+          if (c.is_default(key)) continue;
+          given += (given.empty() ? "" : ", ") + key + "=" + c.get_text(key);
+        }
+        return "uavmarl.Config(" + (given.empty() ? std::string("defaults") : given) + ")";
+      });
 
   module.def(
       "_make_config",

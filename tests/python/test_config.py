@@ -38,6 +38,8 @@ class MakeConfig(unittest.TestCase):
         self.assertEqual(config["ppo.hidden"], "64,32")
         self.assertEqual(config["run.seed"], 7)
         self.assertEqual(config.origin("fleet.size"), "overrides")
+        self.assertIn("fleet.size=12", repr(config))
+        self.assertEqual(repr(uavmarl.make_config()), "uavmarl.Config(defaults)")
 
     def test_precedence_is_the_clis(self):
         # defaults < presets < INI files in order < overrides

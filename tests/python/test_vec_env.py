@@ -145,8 +145,10 @@ class Buffers(unittest.TestCase):
             uavmarl.VecEnv(0, support.tiny_config())
         with self.assertRaisesRegex(ValueError, "threads"):
             uavmarl.VecEnv(2, support.tiny_config(), threads=-1)
-        with self.assertRaisesRegex(ValueError, "seed"):
+        with self.assertRaisesRegex(ValueError, "seed: -1; allowed: integer >= 0"):
             uavmarl.VecEnv(2, support.tiny_config(), seed=-1)
+        with self.assertRaisesRegex(ValueError, "num_envs: 2.5"):
+            uavmarl.VecEnv(2.5, support.tiny_config())
         with self.assertRaisesRegex(TypeError, "config"):
             uavmarl.VecEnv(2, "tiny.ini")
 

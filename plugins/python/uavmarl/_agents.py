@@ -1,5 +1,7 @@
 """What ParallelEnv and VecEnv share: agent names and spaces."""
 
+import numbers
+
 import numpy as np
 
 from .spaces import Box, Discrete
@@ -27,3 +29,10 @@ def agent_index(name, possible_agents):
     except ValueError:
         raise ValueError(f"unknown agent {name!r}; agents are uav_0 to "
                          f"uav_{len(possible_agents) - 1}") from None
+
+
+def whole_number(name, value, minimum):
+    """VALUE as an int, or ValueError naming NAME and what is allowed."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:
+        raise ValueError(f"{name}: {value!r}; allowed: integer >= {minimum}")
+    return int(value)

@@ -4,7 +4,8 @@ uav_0 ... The j-th reset after reset(seed=S) plays episode j of `uavmarl eval --
 import numpy as np
 
 from . import _uavmarl
-from ._agents import ACTION_COUNT, action_discrete, agent_index, agent_names, observation_box
+from ._agents import (ACTION_COUNT, action_discrete, agent_index, agent_names, observation_box,
+                      whole_number)
 from .config import resolve_config
 
 
@@ -76,13 +77,11 @@ class ParallelEnv:
         after it episodes 1, 2, ...; options={"episode": e}: episode e of the current seed."""
         episode = self._next_episode
         if seed is not None:
-            self._seed = int(seed)
+            self._seed = whole_number("seed", seed, 0)
             self._batch.reset(self._seed)
             episode = 0
         if options and "episode" in options:
-            episode = int(options["episode"])
-            if episode < 0:
-                raise ValueError(f"options['episode'] = {episode}; allowed: integer >= 0")
+            episode = whole_number("options['episode']", options["episode"], 0)
         self._batch.reset_env(0, episode)
         self._next_episode = episode + 1
         self.agents = list(self.possible_agents)

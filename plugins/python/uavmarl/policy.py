@@ -4,6 +4,7 @@ registered heuristic (greedy, random), acting on observations or on an environme
 import os
 
 from . import _uavmarl
+from ._agents import whole_number
 from .config import resolve_config
 from .parallel_env import ParallelEnv
 from .vec_env import VecEnv
@@ -58,5 +59,5 @@ class Policy:
 
     def reset(self, seed=0):
         """Forgets every row's state; act() rows then start anew, seeded from SEED."""
-        self._core.reset(int(seed))
+        self._core.reset(whole_number("seed", seed, 0))
 

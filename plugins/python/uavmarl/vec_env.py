@@ -4,7 +4,7 @@ C++ side and rewritten in place by every step (no copy, no allocation per step).
 import numpy as np
 
 from . import _uavmarl
-from ._agents import action_discrete, agent_names, observation_box
+from ._agents import action_discrete, agent_names, observation_box, whole_number
 from .config import resolve_config
 
 
@@ -32,9 +32,10 @@ class VecEnv:
         self.config = resolve_config(config)
         if seed is None:
             seed = self.config["run.seed"]
-        if int(seed) < 0:
-            raise ValueError(f"seed: {seed}; allowed: integer >= 0")
-        self._core = _uavmarl.BatchEnv(self.config, int(num_envs), int(seed), int(threads), True)
+        num_envs = whole_number("num_envs", num_envs, 1)
+        seed = whole_number("seed", seed, 0)
+        threads = whole_number("threads", threads, 0)
+        self._core = _uavmarl.BatchEnv(self.config, num_envs, seed, threads, True)
         core = self._core
         self.observations = core.observations_view()
         self.rewards = core.rewards_view()
@@ -66,7 +67,7 @@ class VecEnv:
     def reset(self, seed=None):
         """Every environment starts over: environment k plays episode k of `uavmarl eval
         --seed S` (S = seed, or the current seed). Returns observations."""
-        self._core.reset(self._core.seed if seed is None else int(seed))
+        self._core.reset(self._core.seed if seed is None else whole_number("seed", seed, 0))
         return self.observations
 
     def step(self, actions):
