@@ -16,18 +16,16 @@ void bind_config(py::module_& module);
 void bind_batch_env(py::module_& module);
 void bind_policy(py::module_& module);
 
-// A numpy array over memory OWNER keeps alive (the capsule holds a shared_ptr to it), so
-// the array outlives nothing it points into. Read-only unless WRITEABLE: the C++ side
-// rewrites these buffers on every step.
+// A read-only numpy array over memory OWNER keeps alive (the capsule holds a shared_ptr to
+// it), so the array outlives nothing it points into. Read-only because the C++ side
+// rewrites these buffers on every step: a caller's write would be lost, or worse, read.
 template <typename Owner>
 py::array numpy_view(const std::shared_ptr<Owner>& owner, const void* data, py::dtype dtype,
-                     std::vector<py::ssize_t> shape, bool writeable = false) {
+                     std::vector<py::ssize_t> shape) {
   auto* keep = new std::shared_ptr<Owner>(owner);
   py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<Owner>*>(p); });
   py::array view(std::move(dtype), std::move(shape), data, base);
-  if (!writeable) {
-    py::detail::array_proxy(view.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  }
+  view.attr("setflags")(py::arg("write") = false);
   return view;
 }
 

@@ -67,10 +67,12 @@ class ParallelEnv:
         return int(self._batch.episode_seeds_view()[0])
 
     def observation_space(self, agent):
-        return self.observation_spaces[self.possible_agents[agent_index(agent, self.possible_agents)]]
+        agent_index(agent, self.possible_agents)  # an unknown name raises, naming the agents
+        return self.observation_spaces[agent]
 
     def action_space(self, agent):
-        return self.action_spaces[self.possible_agents[agent_index(agent, self.possible_agents)]]
+        agent_index(agent, self.possible_agents)
+        return self.action_spaces[agent]
 
     def reset(self, seed=None, options=None):
         """Starts an episode. seed=S: episode 0 of `uavmarl eval --seed S`, and the resets
