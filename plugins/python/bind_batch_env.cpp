@@ -24,11 +24,10 @@ std::shared_ptr<BatchEnv> make_batch(const config::Config& config, int num_envs,
                                     BatchOptions{num_envs, seed, threads, auto_reset});
 }
 
-[[noreturn]] void bad_action(const BatchEnv& batch, size_t index, long long value) {
+[[noreturn]] void bad_action(const BatchEnv& batch, size_t index, const std::string& value) {
   const size_t k = index / batch.fleet_size();
   const size_t i = index % batch.fleet_size();
-  throw py::value_error("actions[" + std::to_string(k) + ", " + std::to_string(i) +
-                        "] = " + std::to_string(value) +
+  throw py::value_error("actions[" + std::to_string(k) + ", " + std::to_string(i) + "] = " + value +
                         " is not an action; allowed: 0 stay, 1 north, 2 south, 3 east, 4 west");
 }
 
@@ -47,7 +46,7 @@ void copy_actions(const py::array& actions, BatchEnv& batch) {
       bool valid = value < static_cast<T>(kActionCount);
       if constexpr (std::is_signed_v<T>) valid = valid && value >= 0;
       if (!valid) {
-        bad_action(batch, index, static_cast<long long>(value));
+        bad_action(batch, index, std::to_string(value));
       }
       out[index] = static_cast<int8_t>(value);
     }
