@@ -12,6 +12,10 @@ target_compile_definitions(uavmarl_tests PRIVATE
   UAVMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   UAVMARL_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
 add_dependencies(uavmarl_tests uavmarl uavmarl_default_plugins)
+# The Python module's batch and policy need no Python: built into the test binary, they are
+# tested in C++ (tests/plugins/python/) whether or not the module is built.
+target_sources(uavmarl_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/python/batch_env.cpp
+                                     ${CMAKE_SOURCE_DIR}/plugins/python/batch_policy.cpp)
 gtest_discover_tests(uavmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Plug-ins the loader tests load: one good, three broken in different ways.

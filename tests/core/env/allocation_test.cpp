@@ -1,32 +1,14 @@
 // core/env/RULES.md section 7 ("Build it without heap allocation per step"), and env.h's
 // promise that reset() and step() never allocate: a counting replacement of the global
-// operator new, active only on this thread while the measured loop runs.
+// operator new (tests/support/allocation_counter.h), active only on this thread while the
+// measured loop runs.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "core/env/env.h"
 #include "tests/core/env/env_test_helpers.h"
-
-namespace {
-thread_local bool g_counting = false;
-thread_local long g_allocations = 0;
-}  // namespace
-
-// GCC flags free() on memory from operator new, not knowing this is the replacement pair.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
-void* operator new(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/support/allocation_counter.h"
 
 namespace uavmarl {
 namespace {
@@ -47,25 +29,27 @@ TEST(Allocation, ResetStepAndObservationsDoNotAllocate) {
       std::vector<float> rewards(fleet);
       Rng policy(4);
       int steps = 0;
-      g_allocations = 0;
-      g_counting = true;
-      for (uint64_t seed = 0; seed < 6; ++seed) {
-        env.reset(seed);
-        while (!env.done()) {
-          if (seed % 2 == 0) {
-            envtest::random_policy(policy, actions);
-          } else {
-            envtest::seek_policy(env, actions);
+      long allocations = 0;
+      {
+        test::AllocationCounter counter;
+        for (uint64_t seed = 0; seed < 6; ++seed) {
+          env.reset(seed);
+          while (!env.done()) {
+            if (seed % 2 == 0) {
+              envtest::random_policy(policy, actions);
+            } else {
+              envtest::seek_policy(env, actions);
+            }
+            env.step(actions, rewards);
+            env.write_observations(obs);
+            env.write_observation(fleet - 1, one.data());
+            ++steps;
           }
-          env.step(actions, rewards);
-          env.write_observations(obs);
-          env.write_observation(fleet - 1, one.data());
-          ++steps;
         }
+        allocations = counter.count();
       }
-      g_counting = false;
       EXPECT_GT(steps, 100);
-      EXPECT_EQ(g_allocations, 0) << "N = " << fleet << ", obs.pending_tasks = " << pending;
+      EXPECT_EQ(allocations, 0) << "N = " << fleet << ", obs.pending_tasks = " << pending;
     }
   }
 }
@@ -79,12 +63,14 @@ TEST(Allocation, TheCounterSeesTheSimulatorsAllocations) {
   env.set_record_tasks(true);
   std::vector<int8_t> actions(2, kStay);
   std::vector<float> rewards(2);
-  g_allocations = 0;
-  g_counting = true;
-  env.reset(1);
-  for (int t = 0; t < 50; ++t) env.step(actions, rewards);
-  g_counting = false;
-  EXPECT_GT(g_allocations, 0);
+  long allocations = 0;
+  {
+    test::AllocationCounter counter;
+    env.reset(1);
+    for (int t = 0; t < 50; ++t) env.step(actions, rewards);
+    allocations = counter.count();
+  }
+  EXPECT_GT(allocations, 0);
 }
 
 }  // namespace
