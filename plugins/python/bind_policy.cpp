@@ -2,7 +2,9 @@
 // arrays of shape (N, D) or (E, N, D); actions come back as int8 arrays, into OUT when given.
 #include <pybind11/stl.h>
 
+#include <array>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "core/config/config.h"
@@ -13,28 +15,39 @@
 namespace uavmarl::python {
 namespace {
 
-// OUT if given (int8, C-contiguous, of SHAPE), else a new array of SHAPE.
-py::array_t<int8_t> actions_out(const std::optional<py::array>& out,
-                                const std::vector<py::ssize_t>& shape) {
-  if (!out) return py::array_t<int8_t>(shape);
+// The shape of an actions array: (E, N), or (N,) for one environment's or one row's.
+struct ActionShape {
+  std::array<py::ssize_t, 2> dims{};
+  size_t rank = 2;
+  std::span<const py::ssize_t> view() const { return {dims.data() + (2 - rank), rank}; }
+};
+
+ActionShape action_shape(py::ssize_t rows, py::ssize_t fleet, bool squeeze) {
+  return {{rows, fleet}, squeeze ? 1u : 2u};
+}
+
+// OUT if given (int8, C-contiguous, writeable, of SHAPE), else a new array of SHAPE. With
+// OUT nothing is allocated, so a loop that passes it acts without allocating.
+py::array_t<int8_t> actions_out(const std::optional<py::array>& out, const ActionShape& shape) {
+  const auto dims = shape.view();
+  if (!out) return py::array_t<int8_t>(std::vector<py::ssize_t>(dims.begin(), dims.end()));
   const bool fits = py::isinstance<py::array_t<int8_t>>(*out) &&
                     (out->flags() & py::array::c_style) && out->writeable() &&
-                    out->ndim() == static_cast<py::ssize_t>(shape.size()) &&
-                    std::equal(shape.begin(), shape.end(), out->shape());
+                    out->ndim() == static_cast<py::ssize_t>(dims.size()) &&
+                    std::equal(dims.begin(), dims.end(), out->shape());
   if (!fits) {
     std::string expected;
-    for (const auto d : shape) expected += (expected.empty() ? "" : ", ") + std::to_string(d);
+    for (const auto d : dims) expected += (expected.empty() ? "" : ", ") + std::to_string(d);
     throw py::value_error("out: expected a writeable C-contiguous int8 array of shape (" +
-                          expected + (shape.size() == 1 ? ",)" : ")"));
+                          expected + (dims.size() == 1 ? ",)" : ")"));
   }
   return py::reinterpret_borrow<py::array_t<int8_t>>(*out);
 }
 
 py::array_t<int8_t> act_env(BatchPolicy& policy, const BatchEnv& batch, bool stochastic,
                             const std::optional<py::array>& out, bool squeeze) {
-  std::vector<py::ssize_t> shape = {batch.num_envs(), batch.fleet_size()};
-  if (squeeze) shape.erase(shape.begin());
-  py::array_t<int8_t> actions = actions_out(out, shape);
+  py::array_t<int8_t> actions =
+      actions_out(out, action_shape(batch.num_envs(), batch.fleet_size(), squeeze));
   int8_t* destination = actions.mutable_data();
   {
     py::gil_scoped_release unlocked;
@@ -55,9 +68,7 @@ py::array_t<int8_t> act(BatchPolicy& policy, const py::object& given, bool deter
   const py::ssize_t rows = batched ? observations.shape(0) : 1;
   const py::ssize_t fleet = observations.shape(batched ? 1 : 0);
   const py::ssize_t size = observations.shape(batched ? 2 : 1);
-  std::vector<py::ssize_t> shape = {rows, fleet};
-  if (!batched) shape.erase(shape.begin());
-  py::array_t<int8_t> actions = actions_out(out, shape);
+  py::array_t<int8_t> actions = actions_out(out, action_shape(rows, fleet, !batched));
   int8_t* destination = actions.mutable_data();
   {
     py::gil_scoped_release unlocked;
