@@ -44,8 +44,6 @@ void BatchPolicy::bind(const EnvConfig& env, std::shared_ptr<const Scenario> sce
   scenario_ = std::move(scenario);
   probe_ = std::make_unique<Env>(env_, scenario_);
   probe_->reset(0);
-  for (Rows& rows : env_rows_) rows = {};
-  for (Rows& rows : obs_rows_) rows = {};
 }
 
 void BatchPolicy::check_fits(int fleet_size, int observation_size) const {
@@ -56,37 +54,44 @@ void BatchPolicy::check_fits(int fleet_size, int observation_size) const {
                    std::to_string(observation_size) + " values");
 }
 
-Policy& BatchPolicy::instance(Rows& rows, int row, bool stochastic) {
+Policy& BatchPolicy::instance(Rows& rows, int row, const PolicyContext& context) {
   while (static_cast<int>(rows.instances.size()) <= row) {
-    rows.instances.push_back(make_(PolicyContext{env_, *scenario_, stochastic}));
+    rows.instances.push_back(make_(context));
     rows.serial.push_back(0);
   }
   return *rows.instances[row];
 }
 
-std::span<const int8_t> BatchPolicy::act_env(const BatchEnv& batch, bool stochastic) {
-  if (batch.id() != bound_batch_) {
-    if (reads_state()) {
-      bind(batch.config(), batch.scenario());  // a heuristic plays the batch's world
-    } else {
-      check_fits(batch.fleet_size(), batch.observation_size());
-      for (Rows& rows : env_rows_) rows.serial.assign(rows.serial.size(), 0);
+BatchPolicy::Bound& BatchPolicy::bound_to(const std::shared_ptr<const BatchEnv>& batch) {
+  const auto found = bound_.find(batch->id());
+  if (found != bound_.end()) return found->second;
+  if (!reads_state()) check_fits(batch->fleet_size(), batch->observation_size());
+  std::erase_if(bound_, [](const auto& entry) { return entry.second.batch.expired(); });
+  Bound& bound = bound_[batch->id()];
+  bound.batch = batch;
+  // A heuristic plays the world of the batch it acts on; a checkpoint its own network's.
+  bound.env = reads_state() ? batch->config() : env_;
+  bound.scenario = reads_state() ? batch->scenario() : scenario_;
+  return bound;
+}
+
+std::span<const int8_t> BatchPolicy::act_env(const std::shared_ptr<const BatchEnv>& batch,
+                                             bool stochastic) {
+  Bound& bound = bound_to(batch);
+  actions_.resize(batch->agents());
+  Rows& rows = bound.rows[stochastic ? 1 : 0];
+  const PolicyContext context{bound.env, *bound.scenario, stochastic};
+  const std::span<const float> observations = batch->observations();
+  const size_t fleet = batch->fleet_size();
+  const size_t block = fleet * batch->observation_size();
+  for (int k = 0; k < batch->num_envs(); ++k) {
+    Policy& policy = instance(rows, k, context);
+    if (rows.serial[k] != batch->episode_serial(k)) {
+      policy.begin_episode(batch->env(k), batch->episode_seed(k));
+      rows.serial[k] = batch->episode_serial(k);
     }
-    bound_batch_ = batch.id();
-  }
-  actions_.resize(batch.agents());
-  Rows& rows = env_rows_[stochastic ? 1 : 0];
-  const std::span<const float> observations = batch.observations();
-  const size_t block = static_cast<size_t>(batch.fleet_size()) * batch.observation_size();
-  for (int k = 0; k < batch.num_envs(); ++k) {
-    Policy& policy = instance(rows, k, stochastic);
-    if (rows.serial[k] != batch.episode_serial(k)) {
-      policy.begin_episode(batch.env(k), batch.episode_seed(k));
-      rows.serial[k] = batch.episode_serial(k);
-    }
-    policy.act(batch.env(k), observations.subspan(k * block, block),
-               std::span<int8_t>(actions_).subspan(static_cast<size_t>(k) * batch.fleet_size(),
-                                                   batch.fleet_size()));
+    policy.act(batch->env(k), observations.subspan(k * block, block),
+               std::span<int8_t>(actions_).subspan(k * fleet, fleet));
   }
   return actions_;
 }
@@ -101,8 +106,9 @@ void BatchPolicy::act_observations(const float* observations, int rows_count, in
   check_fits(fleet, observation_size);
   const size_t block = static_cast<size_t>(fleet) * observation_size;
   Rows& rows = obs_rows_[stochastic ? 1 : 0];
+  const PolicyContext context{env_, *scenario_, stochastic};
   for (int r = 0; r < rows_count; ++r) {
-    Policy& policy = instance(rows, r, stochastic);
+    Policy& policy = instance(rows, r, context);
     if (rows.serial[r] == 0) {
       policy.begin_episode(*probe_, derive_seed(seed_, static_cast<uint64_t>(r)));
       rows.serial[r] = 1;
@@ -114,11 +120,8 @@ void BatchPolicy::act_observations(const float* observations, int rows_count, in
 
 void BatchPolicy::reset(uint64_t seed) {
   seed_ = seed;
-  for (Rows* group : {env_rows_, obs_rows_}) {
-    for (int mode = 0; mode < 2; ++mode) {
-      group[mode].serial.assign(group[mode].serial.size(), 0);
-    }
-  }
+  bound_.clear();
+  for (Rows& rows : obs_rows_) rows.serial.assign(rows.serial.size(), 0);
 }
 
 }  // namespace uavmarl::python

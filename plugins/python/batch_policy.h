@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -41,9 +42,11 @@ class BatchPolicy {
   const EnvConfig* env_config() const { return trained_.trained ? &env_ : nullptr; }
 
   // Actions for every agent of BATCH (agents() values, environment-major), into a buffer
-  // the policy owns until its next call. Throws UsageError when BATCH's fleet or
-  // observation size differs from the checkpoint's.
-  std::span<const int8_t> act_env(const BatchEnv& batch, bool stochastic);
+  // the policy owns until its next call. Each batch acted on has rows of its own, so one
+  // policy may alternate between batches (training and evaluation environments, say);
+  // the rows of batches that no longer exist are dropped when another one arrives.
+  // Throws UsageError when BATCH's fleet or observation size differs from the checkpoint's.
+  std::span<const int8_t> act_env(const std::shared_ptr<const BatchEnv>& batch, bool stochastic);
   // ROWS x FLEET x OBSERVATION_SIZE observations in (row-major), ROWS x FLEET actions out.
   // Row r's instance begins its episode on first use after construction or reset(), seeded
   // derive_seed(seed, r). Throws UsageError for a heuristic or sizes the checkpoint's
@@ -58,9 +61,17 @@ class BatchPolicy {
     std::vector<std::unique_ptr<Policy>> instances;
     std::vector<uint64_t> serial;  // the batch's episode_serial when the row began, or 0
   };
+  // The rows acting on one batch, and the world a heuristic's instances were made for.
+  struct Bound {
+    std::weak_ptr<const BatchEnv> batch;
+    EnvConfig env;
+    std::shared_ptr<const Scenario> scenario;
+    Rows rows[2];  // [stochastic]
+  };
   BatchPolicy() = default;
   void bind(const EnvConfig& env, std::shared_ptr<const Scenario> scenario);
-  Policy& instance(Rows& rows, int row, bool stochastic);
+  Bound& bound_to(const std::shared_ptr<const BatchEnv>& batch);
+  Policy& instance(Rows& rows, int row, const PolicyContext& context);
   void check_fits(int fleet_size, int observation_size) const;
 
   std::string name_;
@@ -69,10 +80,9 @@ class BatchPolicy {
   EnvConfig env_;
   std::shared_ptr<const Scenario> scenario_;
   std::unique_ptr<Env> probe_;  // sizes for policies acting on observations alone
-  uint64_t bound_batch_ = 0;    // BatchEnv::id() of the batch act_env last acted on
   uint64_t seed_ = 0;
-  Rows env_rows_[2];  // act_env's rows, [stochastic]
-  Rows obs_rows_[2];  // act_observations' rows, [stochastic]
+  std::map<uint64_t, Bound> bound_;  // act_env's rows, by BatchEnv::id()
+  Rows obs_rows_[2];                 // act_observations' rows, [stochastic]
   std::vector<int8_t> actions_;
 };
 

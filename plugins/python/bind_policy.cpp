@@ -44,10 +44,10 @@ py::array_t<int8_t> actions_out(const std::optional<py::array>& out, const Actio
   return py::reinterpret_borrow<py::array_t<int8_t>>(*out);
 }
 
-py::array_t<int8_t> act_env(BatchPolicy& policy, const BatchEnv& batch, bool stochastic,
-                            const std::optional<py::array>& out, bool squeeze) {
+py::array_t<int8_t> act_env(BatchPolicy& policy, const std::shared_ptr<BatchEnv>& batch,
+                            bool stochastic, const std::optional<py::array>& out, bool squeeze) {
   py::array_t<int8_t> actions =
-      actions_out(out, action_shape(batch.num_envs(), batch.fleet_size(), squeeze));
+      actions_out(out, action_shape(batch->num_envs(), batch->fleet_size(), squeeze));
   int8_t* destination = actions.mutable_data();
   {
     py::gil_scoped_release unlocked;

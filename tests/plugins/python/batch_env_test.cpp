@@ -41,10 +41,12 @@ EnvConfig small_world(int fleet) {
 
 // Steps BATCH with POLICY until the first EPISODES evaluation episodes have ended; their
 // metrics by episode index.
-std::map<uint64_t, EpisodeMetrics> play(BatchEnv& batch, BatchPolicy& policy, uint64_t episodes) {
+std::map<uint64_t, EpisodeMetrics> play(const std::shared_ptr<BatchEnv>& shared,
+                                        BatchPolicy& policy, uint64_t episodes) {
+  BatchEnv& batch = *shared;
   std::map<uint64_t, EpisodeMetrics> finished;
   while (finished.size() < episodes) {
-    const auto actions = policy.act_env(batch, false);
+    const auto actions = policy.act_env(shared, false);
     std::copy(actions.begin(), actions.end(), batch.action_buffer().begin());
     batch.step();
     for (int k = 0; k < batch.num_envs(); ++k) {
@@ -65,7 +67,7 @@ TEST(BatchEnv, PlaysTheEpisodesOfAnEvaluationWithTheSameSeed) {
     options.seed = 11;
     const EvaluationResult expected =
         evaluate(config, scenario, registry().policy(name).make, options);
-    BatchEnv batch(config, scenario, {3, 11, 1, true});
+    const auto batch = std::make_shared<BatchEnv>(config, scenario, BatchOptions{3, 11, 1, true});
     const auto policy = BatchPolicy::heuristic(name, registry());
     const auto played = play(batch, *policy, 7);
     for (int e = 0; e < 7; ++e) {
@@ -79,6 +81,40 @@ TEST(BatchEnv, PlaysTheEpisodesOfAnEvaluationWithTheSameSeed) {
       EXPECT_EQ(a.reward_by_row, b.reward_by_row) << name << " episode " << e;
     }
   }
+}
+
+TEST(BatchPolicy, KeepsTheRowsOfEveryBatchItAlternatesBetween) {
+  // A stochastic heuristic's rows carry RNGs seeded per episode: alternating between two
+  // batches must not restart them, so each batch plays what it plays alone.
+  const EnvConfig config = small_world(3);
+  const auto scenario = Scenario::load(config);
+  auto make = [&](uint64_t seed) {
+    return std::make_shared<BatchEnv>(config, scenario, BatchOptions{2, seed, 1, true});
+  };
+  const auto alone_a = play(make(1), *BatchPolicy::heuristic("random", registry()), 4);
+  const auto alone_b = play(make(2), *BatchPolicy::heuristic("random", registry()), 4);
+  const auto a = make(1);
+  const auto b = make(2);
+  const auto policy = BatchPolicy::heuristic("random", registry());
+  std::map<uint64_t, EpisodeMetrics> together_a, together_b;
+  while (together_a.size() < 4 || together_b.size() < 4) {
+    for (auto [batch, finished] :
+         {std::pair{a.get(), &together_a}, std::pair{b.get(), &together_b}}) {
+      const auto actions = policy->act_env(batch == a.get() ? a : b, false);
+      std::copy(actions.begin(), actions.end(), batch->action_buffer().begin());
+      batch->step();
+      for (int k = 0; k < batch->num_envs(); ++k) {
+        if (batch->truncated()[k] || batch->terminated()[k]) {
+          (*finished)[batch->finished_episode(k)] = batch->finished_metrics(k);
+        }
+      }
+    }
+  }
+  for (uint64_t e = 0; e < 4; ++e) {
+    EXPECT_EQ(together_a.at(e).episode_return, alone_a.at(e).episode_return) << e;
+    EXPECT_EQ(together_b.at(e).episode_return, alone_b.at(e).episode_return) << e;
+  }
+  EXPECT_NE(alone_a.at(0).episode_return, alone_b.at(0).episode_return);
 }
 
 TEST(BatchEnv, ResetsAFinishedEnvironmentInPlaceWithItsNextEpisode) {
@@ -138,12 +174,13 @@ TEST(BatchEnv, WithoutAutoResetAnEndedEpisodeWaitsForItsReset) {
 TEST(BatchEnv, NeitherSteppingNorActingAllocates) {
   for (const char* name : {"random", "greedy"}) {
     const EnvConfig config = small_world(8);
-    BatchEnv batch(config, Scenario::load(config), {6, 1, 1, true});
+    const auto batch =
+        std::make_shared<BatchEnv>(config, Scenario::load(config), BatchOptions{6, 1, 1, true});
     const auto policy = BatchPolicy::heuristic(name, registry());
     auto step = [&] {
       const auto actions = policy->act_env(batch, false);
-      std::copy(actions.begin(), actions.end(), batch.action_buffer().begin());
-      batch.step();
+      std::copy(actions.begin(), actions.end(), batch->action_buffer().begin());
+      batch->step();
     };
     step();  // the policy's instances and buffers are made on first use
     long allocations = 0;
