@@ -20,13 +20,11 @@ __version__ = _uavmarl.__version__
 
 def _load_default_plugins():
     # The default plug-ins (random, greedy) live in <build>/plugins, two folders above this
-    # package, or in <prefix>/lib/uavmarl/plugins once installed.
+    # package (build/python/uavmarl); the package is used from the build tree.
     here = _os.path.dirname(_os.path.abspath(__file__))
-    for candidate in (("..", "..", "plugins"), ("..", "..", "lib", "uavmarl", "plugins")):
-        directory = _os.path.normpath(_os.path.join(here, *candidate))
-        if _os.path.isdir(directory):
-            _uavmarl.load_plugin_directory(directory)
-            return
+    directory = _os.path.normpath(_os.path.join(here, "..", "..", "plugins"))
+    if _os.path.isdir(directory):
+        _uavmarl.load_plugin_directory(directory)
 
 
 _load_default_plugins()
