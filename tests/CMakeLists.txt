@@ -12,6 +12,10 @@ target_compile_definitions(uavmarl_tests PRIVATE
   UAVMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   UAVMARL_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
 add_dependencies(uavmarl_tests uavmarl uavmarl_default_plugins)
+# The Python module's batch and policy need no Python: built into the test binary, they are
+# tested in C++ (tests/plugins/python/) whether or not the module is built.
+target_sources(uavmarl_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/python/batch_env.cpp
+                                     ${CMAKE_SOURCE_DIR}/plugins/python/batch_policy.cpp)
 gtest_discover_tests(uavmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Plug-ins the loader tests load: one good, three broken in different ways.
@@ -32,3 +36,23 @@ add_test(NAME slurm_sweep_array
                  --uavmarl $<TARGET_FILE:uavmarl> --source ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_sweep_array PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2 LABELS slurm)
+
+# The Python module's tests (tests/python/test_*.py), one ctest test per file, run with the
+# interpreter the module was built for on the package in <build>/python. Without the module
+# (UAVMARL_PYTHON=OFF, or pybind11 missing) each one reports itself skipped.
+file(GLOB UAVMARL_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+get_property(UAVMARL_PYTHON_INTERPRETER GLOBAL PROPERTY UAVMARL_PYTHON_INTERPRETER)
+foreach(test_file ${UAVMARL_PYTHON_TESTS})
+  get_filename_component(test_module ${test_file} NAME_WE)
+  if(TARGET uavmarl_python)
+    add_test(NAME python.${test_module}
+             COMMAND ${UAVMARL_PYTHON_INTERPRETER} -m unittest -v ${test_module}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${test_module} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;UAVMARL_BINARY=$<TARGET_FILE:uavmarl>;UAVMARL_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  else()
+    add_test(NAME python.${test_module}
+             COMMAND sh -c "echo 'skipped: the Python module was not built'; exit 77")
+    set_tests_properties(python.${test_module} PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endforeach()
