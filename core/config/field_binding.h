@@ -17,8 +17,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -94,10 +96,19 @@ class FieldBindings {
  public:
   template <class T, class Codec = PlainCodec<T>>
   FieldBindings& bind(KeySpec spec, T Settings::*member, Codec codec = {}) {
+    return bind_access(
+        std::move(spec), [member](auto& s) -> auto& { return s.*member; }, codec);
+  }
+
+  // A field reached through ACCESS(s), which returns a reference to it for a const or a
+  // mutable Settings (a nested struct's member, an array element).
+  template <class Access,
+            class Codec = PlainCodec<std::remove_cvref_t<std::invoke_result_t<Access, Settings&>>>>
+  FieldBindings& bind_access(KeySpec spec, Access access, Codec codec = {}) {
     entries_.push_back({std::move(spec),
-                        [member, codec](const Settings& s) { return codec.to_value(s.*member); },
-                        [member, codec](Settings& s, const Value& v, const std::string& key) {
-                          s.*member = codec.from_value(v, key);
+                        [access, codec](const Settings& s) { return codec.to_value(access(s)); },
+                        [access, codec](Settings& s, const Value& v, const std::string& key) {
+                          access(s) = codec.from_value(v, key);
                         }});
     return *this;
   }
@@ -127,6 +138,25 @@ class FieldBindings {
     for (const Entry& e : entries_) {
       config.set(full_name(section, e.spec.name), format_value(e.get(s), e.spec.type), origin);
     }
+  }
+
+  // VISIT(spec, value) for every key, SPEC named in SECTION, VALUE S's field.
+  template <class Visit>
+  void for_each_value(std::string_view section, const Settings& s, Visit&& visit) const {
+    for (const Entry& e : entries_) {
+      KeySpec spec = e.spec;
+      spec.name = full_name(section, spec.name);
+      visit(spec, e.get(s));
+    }
+  }
+
+  // S's value of the key NAME (as bound, without its section); throws
+  // std::invalid_argument for a name not bound (a programming error).
+  Value value_of(std::string_view name, const Settings& s) const {
+    for (const Entry& e : entries_) {
+      if (e.spec.name == name) return e.get(s);
+    }
+    throw std::invalid_argument("no bound key '" + std::string(name) + "'");
   }
 
   // The declaration of each key, section-less, in binding order.

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/config/field_binding.h"
 #include "core/config/value_text.h"
 #include "core/error.h"
 
@@ -19,60 +20,24 @@ using config::Value;
 
 constexpr double kProbabilitySumTolerance = 1e-9;
 
-// One key bound to its EnvConfig field: reading and writing the field as a Value.
-struct EnvField {
-  KeySpec spec;
-  std::function<Value(const EnvConfig&)> read;
-  std::function<void(EnvConfig&, const Value&)> write;
-};
-
-Value to_value(int field) { return std::int64_t{field}; }
-Value to_value(double field) { return field; }
-Value to_value(bool field) { return field; }
-Value to_value(const std::string& field) { return field; }
-Value to_value(Shaping field) {
-  return std::string(field == Shaping::kPotential ? "potential" : "table");
-}
-
-void assign(int& field, const Value& value) {
-  field = static_cast<int>(std::get<std::int64_t>(value));
-}
-void assign(double& field, const Value& value) { field = std::get<double>(value); }
-void assign(bool& field, const Value& value) { field = std::get<bool>(value); }
-void assign(std::string& field, const Value& value) { field = std::get<std::string>(value); }
-void assign(Shaping& field, const Value& value) {  // the schema admits only the two words
-  field = std::get<std::string>(value) == "potential" ? Shaping::kPotential : Shaping::kTable;
-}
-
-// `access(env)` returns a reference to the field, for a const or a mutable EnvConfig. The
+// The environment's keys bound to EnvConfig's fields (core/config/field_binding.h): a
 // key's default is the field's default in EnvConfig{}, so it is written down only once.
-template <typename Access>
-EnvField bind_access(KeySpec spec, Access access) {
-  static const EnvConfig defaults;
-  spec.default_value = to_value(access(defaults));
-  return {std::move(spec), [access](const EnvConfig& env) { return to_value(access(env)); },
-          [access](EnvConfig& env, const Value& value) { assign(access(env), value); }};
-}
-
-template <typename T>
-EnvField bind(KeySpec spec, T EnvConfig::*member) {
-  return bind_access(
-      std::move(spec), [member](auto& env) -> auto& { return env.*member; });
-}
-
-template <typename T>
-EnvField bind_reward(KeySpec spec, T RewardConfig::*member) {
-  return bind_access(
-      std::move(spec), [member](auto& env) -> auto& { return env.reward.*member; });
-}
-
-template <typename T>
-EnvField bind_urgency(KeySpec spec, std::array<T, kUrgencyCount> EnvConfig::*member,
-                      Urgency urgency) {
-  const auto index = static_cast<std::size_t>(urgency);
-  return bind_access(
-      std::move(spec), [ member, index ](auto& env) -> auto& { return (env.*member)[index]; });
-}
+// Keys carry their full names (bound with an empty section).
+class EnvBindings : public config::FieldBindings<EnvConfig> {
+ public:
+  template <typename T, class Codec = config::PlainCodec<T>>
+  void bind_reward(KeySpec spec, T RewardConfig::*member, Codec codec = {}) {
+    bind_access(
+        std::move(spec), [member](auto& env) -> auto& { return env.reward.*member; }, codec);
+  }
+  template <typename T>
+  void bind_urgency(KeySpec spec, std::array<T, kUrgencyCount> EnvConfig::*member,
+                    Urgency urgency) {
+    const auto index = static_cast<std::size_t>(urgency);
+    bind_access(
+        std::move(spec), [ member, index ](auto& env) -> auto& { return (env.*member)[index]; });
+  }
+};
 
 // Declarations without a default: bind_access takes it from EnvConfig.
 KeySpec integer(std::string name, std::string unit, std::string help) {
@@ -88,211 +53,211 @@ KeySpec text(std::string name, std::string help) {
   return config::string_key(std::move(name), "", std::move(help));
 }
 
-void add_world_fields(std::vector<EnvField>& fields) {
-  fields.push_back(bind(integer("grid.width", "cells", "Grid width W, west to east").at_least(1),
-                        &EnvConfig::grid_width));
-  fields.push_back(bind(integer("grid.height", "cells", "Grid height, south to north").at_least(1),
-                        &EnvConfig::grid_height));
-  fields.push_back(
-      bind(real("grid.cell_m", "m", "Side of a grid cell").above(0), &EnvConfig::cell_m));
-  fields.push_back(bind(text("scenario.file",
-                             "Facility table (CSV: name,role,lat,lon); empty = the built-in "
-                             "Brussels facilities")
-                            .with_alias("scenario"),
-                        &EnvConfig::scenario_file));
-  fields.push_back(
-      bind(real("scenario.center_lat", "deg", "Latitude of the grid centre").in_range(-90, 90),
-           &EnvConfig::center_lat));
-  fields.push_back(
-      bind(real("scenario.center_lon", "deg", "Longitude of the grid centre").in_range(-180, 180),
-           &EnvConfig::center_lon));
-  fields.push_back(bind(
+void add_world_fields(EnvBindings& b) {
+  b.bind(integer("grid.width", "cells", "Grid width W, west to east").at_least(1),
+         &EnvConfig::grid_width);
+  b.bind(integer("grid.height", "cells", "Grid height, south to north").at_least(1),
+         &EnvConfig::grid_height);
+
+  b.bind(real("grid.cell_m", "m", "Side of a grid cell").above(0), &EnvConfig::cell_m);
+  b.bind(text("scenario.file",
+              "Facility table (CSV: name,role,lat,lon); empty = the built-in "
+              "Brussels facilities")
+             .with_alias("scenario"),
+         &EnvConfig::scenario_file);
+
+  b.bind(real("scenario.center_lat", "deg", "Latitude of the grid centre").in_range(-90, 90),
+         &EnvConfig::center_lat);
+
+  b.bind(real("scenario.center_lon", "deg", "Longitude of the grid centre").in_range(-180, 180),
+         &EnvConfig::center_lon);
+  b.bind(
       integer("scenario.depots", "depots", "Depots D: the first D depot rows of the facility table")
           .at_least(1)
           .with_alias("depots"),
-      &EnvConfig::depots));
-  fields.push_back(bind(integer("scenario.clinics", "clinics",
-                                "Clinics H: the first H clinic rows of the facility table")
-                            .at_least(1),
-                        &EnvConfig::clinics));
+      &EnvConfig::depots);
+  b.bind(integer("scenario.clinics", "clinics",
+                 "Clinics H: the first H clinic rows of the facility table")
+             .at_least(1),
+         &EnvConfig::clinics);
 }
 
-void add_uav_fields(std::vector<EnvField>& fields) {
-  fields.push_back(
-      bind(integer("fleet.size", "UAVs", "Fleet size N").at_least(1).with_alias("fleet"),
-           &EnvConfig::fleet_size));
-  fields.push_back(
-      bind(real("uav.speed_mps", "m/s", "Cruise speed; a step lasts cell_m / speed").above(0),
-           &EnvConfig::speed_mps));
-  fields.push_back(
-      bind(integer("uav.payload_max", "units", "Payload capacity of a UAV").at_least(1),
-           &EnvConfig::payload_max));
-  fields.push_back(bind(real("uav.battery_wh", "Wh", "Battery energy at the start").at_least(0),
-                        &EnvConfig::battery_wh));
-  fields.push_back(
-      bind(real("uav.move_wh", "Wh", "Energy of one move").at_least(0), &EnvConfig::move_wh));
-  fields.push_back(
-      bind(real("uav.service_wh", "Wh", "Energy of one pickup or delivery").at_least(0),
-           &EnvConfig::service_wh));
-  fields.push_back(
-      bind(real("uav.service_s", "s", "Time added to a step in which any UAV picks up or delivers")
-               .at_least(0),
-           &EnvConfig::service_s));
+void add_uav_fields(EnvBindings& b) {
+  b.bind(integer("fleet.size", "UAVs", "Fleet size N").at_least(1).with_alias("fleet"),
+         &EnvConfig::fleet_size);
+
+  b.bind(real("uav.speed_mps", "m/s", "Cruise speed; a step lasts cell_m / speed").above(0),
+         &EnvConfig::speed_mps);
+
+  b.bind(integer("uav.payload_max", "units", "Payload capacity of a UAV").at_least(1),
+         &EnvConfig::payload_max);
+  b.bind(real("uav.battery_wh", "Wh", "Battery energy at the start").at_least(0),
+         &EnvConfig::battery_wh);
+
+  b.bind(real("uav.move_wh", "Wh", "Energy of one move").at_least(0), &EnvConfig::move_wh);
+
+  b.bind(real("uav.service_wh", "Wh", "Energy of one pickup or delivery").at_least(0),
+         &EnvConfig::service_wh);
+
+  b.bind(real("uav.service_s", "s", "Time added to a step in which any UAV picks up or delivers")
+             .at_least(0),
+         &EnvConfig::service_s);
 }
 
-void add_task_fields(std::vector<EnvField>& fields) {
+void add_task_fields(EnvBindings& b) {
   const std::array<const char*, kUrgencyCount> names = {"critical", "urgent", "standard"};
   for (int u = 0; u < kUrgencyCount; ++u) {
     const std::string name = names[static_cast<std::size_t>(u)];
-    fields.push_back(
-        bind_urgency(real("tasks.p_" + name, "",
-                          "Probability that a new task is " + name + " (the three sum to 1)")
-                         .in_range(0, 1),
-                     &EnvConfig::urgency_probability, static_cast<Urgency>(u)));
+
+    b.bind_urgency(real("tasks.p_" + name, "",
+                        "Probability that a new task is " + name + " (the three sum to 1)")
+                       .in_range(0, 1),
+                   &EnvConfig::urgency_probability, static_cast<Urgency>(u));
   }
   for (int u = 0; u < kUrgencyCount; ++u) {
     const std::string name = names[static_cast<std::size_t>(u)];
-    fields.push_back(
-        bind_urgency(integer("tasks.deadline_" + name, "steps",
-                             "Deadline of a task of class " + name + ", from its creation")
-                         .at_least(1),
-                     &EnvConfig::deadline_steps, static_cast<Urgency>(u)));
+
+    b.bind_urgency(integer("tasks.deadline_" + name, "steps",
+                           "Deadline of a task of class " + name + ", from its creation")
+                       .at_least(1),
+                   &EnvConfig::deadline_steps, static_cast<Urgency>(u));
   }
-  fields.push_back(bind(
+  b.bind(
       real("tasks.arrival_rate", "1/step", "Probability lambda that a new task arrives at a step")
           .in_range(0, 1)
           .with_alias("arrival-rate"),
-      &EnvConfig::arrival_rate));
-  fields.push_back(bind(integer("tasks.max_active", "tasks",
-                                "Most tasks active (pending or carried) at once; arrivals "
-                                "beyond are dropped")
-                            .at_least(1),
-                        &EnvConfig::max_active));
+      &EnvConfig::arrival_rate);
+  b.bind(integer("tasks.max_active", "tasks",
+                 "Most tasks active (pending or carried) at once; arrivals "
+                 "beyond are dropped")
+             .at_least(1),
+         &EnvConfig::max_active);
 }
 
-void add_clinic_fields(std::vector<EnvField>& fields) {
-  fields.push_back(
-      bind(real("clinic.inventory0", "units", "Inventory of a clinic at the start").at_least(0),
-           &EnvConfig::inventory0));
-  fields.push_back(bind(real("clinic.consumption", "units/step",
-                             "Base consumption rho, scaled by 1 + waiting patients / 10")
-                            .at_least(0),
-                        &EnvConfig::consumption));
-  fields.push_back(bind(real("clinic.restock_threshold", "units",
-                             "Inventory below which a clinic raises a restock task")
-                            .at_least(0),
-                        &EnvConfig::restock_threshold));
-  fields.push_back(bind(
+void add_clinic_fields(EnvBindings& b) {
+  b.bind(real("clinic.inventory0", "units", "Inventory of a clinic at the start").at_least(0),
+         &EnvConfig::inventory0);
+  b.bind(real("clinic.consumption", "units/step",
+              "Base consumption rho, scaled by 1 + waiting patients / 10")
+             .at_least(0),
+         &EnvConfig::consumption);
+  b.bind(real("clinic.restock_threshold", "units",
+              "Inventory below which a clinic raises a restock task")
+             .at_least(0),
+         &EnvConfig::restock_threshold);
+  b.bind(
       real("clinic.units_per_delivery", "units", "Inventory added by delivering a patient's task")
           .at_least(0),
-      &EnvConfig::units_per_delivery));
-  fields.push_back(
-      bind(real("clinic.restock_units", "units", "Inventory added by delivering a restock task")
-               .at_least(0),
-           &EnvConfig::restock_units));
-  fields.push_back(
-      bind(real("comm.range_m", "m", "UAVs closer than this (cell centres) exchange positions")
-               .at_least(0),
-           &EnvConfig::comm_range_m));
-  fields.push_back(bind(flag("comm.relay", "Spread positions over connected groups of UAVs"),
-                        &EnvConfig::comm_relay));
+      &EnvConfig::units_per_delivery);
+
+  b.bind(real("clinic.restock_units", "units", "Inventory added by delivering a restock task")
+             .at_least(0),
+         &EnvConfig::restock_units);
+
+  b.bind(real("comm.range_m", "m", "UAVs closer than this (cell centres) exchange positions")
+             .at_least(0),
+         &EnvConfig::comm_range_m);
+  b.bind(flag("comm.relay", "Spread positions over connected groups of UAVs"),
+         &EnvConfig::comm_relay);
 }
 
-void add_reward(std::vector<EnvField>& fields, const char* name, const char* unit, const char* help,
+void add_reward(EnvBindings& b, const char* name, const char* unit, const char* help,
                 double RewardConfig::*member) {
-  fields.push_back(bind_reward(real(std::string("reward.") + name, unit, help), member));
+  b.bind_reward(real(std::string("reward.") + name, unit, help), member);
 }
 
-void add_reward_fields(std::vector<EnvField>& fields) {
-  add_reward(fields, "delivery", "", "Delivery, on time or late (to the deliverer)",
+void add_reward_fields(EnvBindings& b) {
+  add_reward(b, "delivery", "", "Delivery, on time or late (to the deliverer)",
              &RewardConfig::delivery);
-  add_reward(fields, "critical_bonus", "", "Bonus for a critical delivery on time",
+  add_reward(b, "critical_bonus", "", "Bonus for a critical delivery on time",
              &RewardConfig::critical_bonus);
-  add_reward(fields, "urgent_bonus", "", "Bonus for an urgent delivery on time",
+  add_reward(b, "urgent_bonus", "", "Bonus for an urgent delivery on time",
              &RewardConfig::urgent_bonus);
-  add_reward(fields, "early", "", "Early delivery, x (t_deadline - t) / deadline(u)",
+  add_reward(b, "early", "", "Early delivery, x (t_deadline - t) / deadline(u)",
              &RewardConfig::early);
-  add_reward(fields, "deadline_violation", "",
+  add_reward(b, "deadline_violation", "",
              "A task expires pending (split over all UAVs) or goes late (to its holder)",
              &RewardConfig::deadline_violation);
-  add_reward(fields, "mortality", "", "A critical task expires or goes late (on top)",
+  add_reward(b, "mortality", "", "A critical task expires or goes late (on top)",
              &RewardConfig::mortality);
-  add_reward(fields, "proximity", "",
+  add_reward(b, "proximity", "",
              "No task held: x max(0, 1 - d / proximity_cells) to the nearest pending source",
              &RewardConfig::proximity);
-  fields.push_back(bind_reward(
+  b.bind_reward(
       integer("reward.proximity_cells", "cells", "Distance at which the proximity reward reaches 0")
           .at_least(1),
-      &RewardConfig::proximity_cells));
-  add_reward(fields, "pickup", "", "Pickup", &RewardConfig::pickup);
-  add_reward(fields, "priority_claim", "", "Pickup of an urgent or critical task (on top)",
+      &RewardConfig::proximity_cells);
+  add_reward(b, "pickup", "", "Pickup", &RewardConfig::pickup);
+  add_reward(b, "priority_claim", "", "Pickup of an urgent or critical task (on top)",
              &RewardConfig::priority_claim);
-  add_reward(fields, "distance_reduction", "1/cell",
+  add_reward(b, "distance_reduction", "1/cell",
              "Per cell of distance gained towards the UAV's target",
              &RewardConfig::distance_reduction);
-  add_reward(fields, "progress", "", "Moving closer to the held task's clinic",
-             &RewardConfig::progress);
-  add_reward(fields, "refill", "", "Refill at a depot (payload was below max)",
-             &RewardConfig::refill);
-  add_reward(fields, "depot_visit", "", "Moving onto a depot with payload <= max / 2",
+  add_reward(b, "progress", "", "Moving closer to the held task's clinic", &RewardConfig::progress);
+  add_reward(b, "refill", "", "Refill at a depot (payload was below max)", &RewardConfig::refill);
+  add_reward(b, "depot_visit", "", "Moving onto a depot with payload <= max / 2",
              &RewardConfig::depot_visit);
-  add_reward(fields, "move_cost", "", "Each move", &RewardConfig::move_cost);
-  add_reward(fields, "idle", "", "Each stay off a depot cell", &RewardConfig::idle);
-  fields.push_back(bind_reward(
+  add_reward(b, "move_cost", "", "Each move", &RewardConfig::move_cost);
+  add_reward(b, "idle", "", "Each stay off a depot cell", &RewardConfig::idle);
+  b.bind_reward(
       config::choice_key("reward.shaping", "", {"table", "potential"},
                          "table: the three distance rows as in the paper's table; potential: "
                          "they are replaced by gamma Phi(s') - Phi(s) (core/env/RULES.md 5a)"),
-      &RewardConfig::shaping));
-  fields.push_back(bind_reward(real("reward.shaping_gamma", "",
-                                    "gamma of the potential term; the learner's discount "
-                                    "(training refuses another value)")
-                                   .in_range(0, 1),
-                               &RewardConfig::shaping_gamma));
+      &RewardConfig::shaping,
+      config::ChoiceCodec<Shaping>{
+          {{Shaping::kTable, "table"}, {Shaping::kPotential, "potential"}}});
+  b.bind_reward(real("reward.shaping_gamma", "",
+                     "gamma of the potential term; the learner's discount "
+                     "(training refuses another value)")
+                    .in_range(0, 1),
+                &RewardConfig::shaping_gamma);
 }
 
-void add_episode_fields(std::vector<EnvField>& fields) {
-  fields.push_back(bind(integer("mission.tasks_to_complete", "tasks",
-                                "Deliveries for mission success (with no task held)")
-                            .at_least(1),
-                        &EnvConfig::tasks_to_complete));
-  fields.push_back(
-      bind(integer("mission.max_steps", "steps", "Episode time-out (truncation)").at_least(1),
-           &EnvConfig::max_steps));
-  fields.push_back(bind(flag("mission.wind_down",
-                             "Once tasks_to_complete are delivered, take no new task; success "
-                             "when the held ones are delivered (false: pickups go on)"),
-                        &EnvConfig::wind_down));
-  fields.push_back(bind(integer("obs.pending_tasks", "tasks",
-                                "Nearest pending tasks in each observation (zero-filled)")
-                            .at_least(1),
-                        &EnvConfig::obs_pending_tasks));
-  fields.push_back(bind(flag("obs.mission_progress",
-                             "Append (deliveries done + tasks held) / tasks_to_complete to "
-                             "each observation"),
-                        &EnvConfig::obs_mission_progress));
+void add_episode_fields(EnvBindings& b) {
+  b.bind(integer("mission.tasks_to_complete", "tasks",
+                 "Deliveries for mission success (with no task held)")
+             .at_least(1),
+         &EnvConfig::tasks_to_complete);
+
+  b.bind(integer("mission.max_steps", "steps", "Episode time-out (truncation)").at_least(1),
+         &EnvConfig::max_steps);
+  b.bind(flag("mission.wind_down",
+              "Once tasks_to_complete are delivered, take no new task; success "
+              "when the held ones are delivered (false: pickups go on)"),
+         &EnvConfig::wind_down);
+  b.bind(integer("obs.pending_tasks", "tasks",
+                 "Nearest pending tasks in each observation (zero-filled)")
+             .at_least(1),
+         &EnvConfig::obs_pending_tasks);
+  b.bind(flag("obs.mission_progress",
+              "Append (deliveries done + tasks held) / tasks_to_complete to "
+              "each observation"),
+         &EnvConfig::obs_mission_progress);
 }
 
-std::vector<EnvField> make_env_fields() {
-  std::vector<EnvField> fields;
-  add_world_fields(fields);
-  add_uav_fields(fields);
-  add_task_fields(fields);
-  add_clinic_fields(fields);
-  add_reward_fields(fields);
-  add_episode_fields(fields);
-  return fields;
+const EnvBindings& env_bindings() {
+  static const EnvBindings b = [] {
+    EnvBindings b;
+    add_world_fields(b);
+    add_uav_fields(b);
+    add_task_fields(b);
+    add_clinic_fields(b);
+    add_reward_fields(b);
+    add_episode_fields(b);
+    return b;
+  }();
+  return b;
 }
 
-const std::vector<EnvField>& env_fields() {
-  static const std::vector<EnvField> fields = make_env_fields();
-  return fields;
-}
-
-const EnvField& field_named(std::string_view name) {
-  for (const auto& field : env_fields()) {
-    if (field.spec.name == name) return field;
-  }
-  throw std::logic_error("no environment key '" + std::string(name) + "'");
+const KeySpec& spec_named(std::string_view name) {
+  static const config::Schema schema = [] {
+    config::Schema s;
+    env_bindings().declare(s, "", EnvConfig{});
+    return s;
+  }();
+  const KeySpec* spec = schema.find(name);
+  if (spec == nullptr) throw std::logic_error("no environment key '" + std::string(name) + "'");
+  return *spec;
 }
 
 // "tasks.p_critical = 0.25 (command line)" for a key of a cross-key message; the origin
@@ -300,8 +265,8 @@ const EnvField& field_named(std::string_view name) {
 using DescribeKey = std::function<std::string(std::string_view key)>;
 
 std::string key_equals_value(const EnvConfig& env, std::string_view key) {
-  const EnvField& field = field_named(key);
-  return std::string(key) + " = " + config::format_value(field.read(env), field.spec.type);
+  return std::string(key) + " = " +
+         config::format_value(env_bindings().value_of(key, env), spec_named(key).type);
 }
 
 void check_probability_sum(const EnvConfig& env, const DescribeKey& describe) {
@@ -332,13 +297,10 @@ void check_cross_key_rules(const EnvConfig& env, const DescribeKey& describe) {
 
 }  // namespace
 
-void declare_env_keys(config::Schema& schema) {
-  for (const auto& field : env_fields()) schema.add(field.spec);
-}
+void declare_env_keys(config::Schema& schema) { env_bindings().declare(schema, "", EnvConfig{}); }
 
 EnvConfig env_config_from(const config::Config& config) {
-  EnvConfig env;
-  for (const auto& field : env_fields()) field.write(env, config.value(field.spec.name));
+  const EnvConfig env = env_bindings().read(config, "");
   check_cross_key_rules(env, [&](std::string_view key) {
     return key_equals_value(env, key) + " (" + config.origin(key) + ")";
   });
@@ -346,21 +308,16 @@ EnvConfig env_config_from(const config::Config& config) {
 }
 
 void set_env_keys(config::Config& config, const EnvConfig& env) {
-  for (const auto& field : env_fields()) {
-    config.set(field.spec.name, config::format_value(field.read(env), field.spec.type),
-               "EnvConfig");
-  }
+  env_bindings().write(config, "", env, "EnvConfig");
 }
 
 void validate_env_config(const EnvConfig& env) {
-  for (const auto& field : env_fields()) {
-    const Value value = field.read(env);
-    const std::string problem = config::value_problem(field.spec, value);
-    if (problem.empty()) continue;
-    throw UsageError(field.spec.name + ": '" + config::format_value(value, field.spec.type) + "' " +
-                     problem +
-                     " (origin: EnvConfig); allowed: " + config::describe_allowed(field.spec));
-  }
+  env_bindings().for_each_value("", env, [](const KeySpec& spec, const Value& value) {
+    const std::string problem = config::value_problem(spec, value);
+    if (problem.empty()) return;
+    throw UsageError(spec.name + ": '" + config::format_value(value, spec.type) + "' " + problem +
+                     " (origin: EnvConfig); allowed: " + config::describe_allowed(spec));
+  });
   check_cross_key_rules(env, [&](std::string_view key) { return key_equals_value(env, key); });
 }
 
