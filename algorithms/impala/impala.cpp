@@ -6,6 +6,7 @@
 
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/vtrace.h"
+#include "algorithms/impala/impala_policy_loss.h"
 #include "core/checkpoint/parameter_io.h"
 #include "core/error.h"
 #include "core/io/attribute.h"
@@ -33,16 +34,19 @@ int batch_fragments_for(const ImpalaConfig& c, const TrainSettings& t, int fleet
 
 }  // namespace
 
-Impala::Impala(const TrainContext& context, const std::string& prefix)
+Impala::Impala(const TrainContext& context, const std::string& prefix,
+               std::unique_ptr<VtracePolicyLoss> policy_loss)
     : config_(impala_config_from(context.config, prefix)),
       train_(train_settings_from(context.config)),
       net_(Env::observation_size(context.env), config_.hidden,
            derive_seed(context.seed, kInitStream)),
       adam_(net_.params()),
+      loss_(policy_loss ? std::move(policy_loss) : std::make_unique<ImpalaPolicyLoss>()),
       obs_size_(Env::observation_size(context.env)),
       batch_fragments_(batch_fragments_for(config_, train_, context.env.fleet_size)),
       bootstrap_net_(net_.share_parameters()) {
   check_shaping_gamma(context.env, config_.gamma, prefix + ".gamma");
+  loss_->start(net_.params());
   weights_ = std::make_unique<WeightBroadcast>(net_.params(), "actor/");
   ActorPoolSettings pool;
   pool.actors = train_.workers;
@@ -78,7 +82,7 @@ std::vector<std::string> Impala::scalar_names() const {
       "policy_loss",           "value_loss",      "entropy",        "kl",
       "learning_rate",         "policy_lag_mean", "policy_lag_max", "actor_blocked_fraction",
       "learner_wait_fraction", "weights_version"};
-  for (auto& name : extra_scalar_names()) names.push_back(name);
+  for (auto& name : loss_->scalar_names()) names.push_back(name);
   return names;
 }
 
@@ -99,8 +103,8 @@ IterationStats Impala::train_iteration() {
   const double lag_mean = lag_sum / static_cast<double>(batch_.size());
   fragments_consumed_ += static_cast<int64_t>(batch_.size());
 
-  PassSums mean;
-  PassSums pass;
+  LossSums mean;
+  LossSums pass;
   for (int epoch = 0; epoch < config_.num_epochs; ++epoch) {
     pass = train_pass();
     mean.policy_loss += pass.policy_loss / config_.num_epochs;
@@ -112,7 +116,7 @@ IterationStats Impala::train_iteration() {
   actors_->release(batch_);
   ++version_;
   if (version_ % config_.broadcast_interval == 0) weights_->publish(version_);
-  after_update(pass);
+  loss_->after_update(net_.params(), pass);
 
   const auto end = Clock::now();
   const double interval_s = seconds(end - last_mark_);
@@ -125,20 +129,20 @@ IterationStats Impala::train_iteration() {
   stats.scalars = {mean.policy_loss,
                    mean.value_loss,
                    mean.entropy,
-                   computes_kl() ? mean.kl : std::numeric_limits<double>::quiet_NaN(),
+                   loss_->reports_kl() ? mean.kl : std::numeric_limits<double>::quiet_NaN(),
                    config_.lr,
                    lag_mean,
                    lag_max,
                    blocked,
                    std::min(1.0, seconds(waited) / iteration_s),
                    static_cast<double>(version_)};
-  append_extra_scalars(mean, stats.scalars);
+  loss_->append_scalars(mean, stats.scalars);
   return stats;
 }
 
-Impala::PassSums Impala::train_pass() {
+LossSums Impala::train_pass() {
   net_.params().zero_grad();
-  PassSums sums;
+  LossSums sums;
   const double inv_samples = 1.0 / (static_cast<double>(batch_.size()) * batch_[0]->samples());
   for (const RolloutFragment* fragment : batch_) learn_fragment(*fragment, inv_samples, sums);
   if (config_.grad_clip > 0) nn::clip_by_global_norm(net_.params(), config_.grad_clip);
@@ -146,7 +150,7 @@ Impala::PassSums Impala::train_pass() {
   return sums;
 }
 
-void Impala::learn_fragment(const RolloutFragment& f, double inv_samples, PassSums& sums) {
+void Impala::learn_fragment(const RolloutFragment& f, double inv_samples, LossSums& sums) {
   const int n = f.samples();
   const nn::ConstMatrixMap<float> obs(f.obs.data(), obs_size_, n);
   if (f.extra_count > 0) {
@@ -165,9 +169,8 @@ void Impala::learn_fragment(const RolloutFragment& f, double inv_samples, PassSu
   current_.set_logits(out.logits);
   current_.log_prob(f.actions, logp_);
   current_.entropy(entropy_);
-  begin_fragment(f, obs);
-
-  const std::span<const float> target_logp = vtrace_target_logp();
+  const std::span<const float> target_logp =
+      loss_->begin_fragment(f, obs, current_, {logp_.data(), static_cast<size_t>(logp_.size())});
   for (int a = 0; a < f.agents; ++a) {
     const size_t first = static_cast<size_t>(a) * f.steps;
     const auto part = [&](const auto& v) { return std::span(v).subspan(first, f.steps); };
@@ -181,7 +184,7 @@ void Impala::learn_fragment(const RolloutFragment& f, double inv_samples, PassSu
 
   for (int k = 0; k < n; ++k) {
     const PolicyTerm term =
-        policy_term(k, pg_advantages_[k], logp_(k), f.behaviour_logp[k], inv_samples, sums);
+        loss_->term({k, pg_advantages_[k], logp_(k), f.behaviour_logp[k], inv_samples}, sums);
     sums.policy_loss += term.loss * inv_samples;
     coeff_(k) = static_cast<float>(term.dloss_dlogp * inv_samples);
     sums.entropy += entropy_(k) * inv_samples;
@@ -192,7 +195,7 @@ void Impala::learn_fragment(const RolloutFragment& f, double inv_samples, PassSu
     coeff_.setConstant(static_cast<float>(-config_.entropy_coeff * inv_samples));
     current_.add_entropy_grad(coeff_, logits_grad_);
   }
-  add_policy_extras(inv_samples, logits_grad_, sums);
+  loss_->finish_fragment(current_, inv_samples, logits_grad_, sums);
 
   for (int k = 0; k < n; ++k) {
     const VtraceValueTerm term = vtrace_value_term(values_[k], vs_[k]);
@@ -202,20 +205,12 @@ void Impala::learn_fragment(const RolloutFragment& f, double inv_samples, PassSu
   net_.backward(logits_grad_, value_grad_);
 }
 
-PolicyTerm Impala::policy_term(int k, double pg_advantage, double logp, double behaviour_logp,
-                               double inv_samples, PassSums& sums) {
-  (void)k;
-  (void)behaviour_logp;
-  (void)inv_samples;
-  (void)sums;
-  return impala_policy_term(pg_advantage, logp);
-}
-
 void Impala::save(h5::Location group) const {
   nn::save_parameters(h5::require_group(group, "parameters"), net_.params());
   nn::save_adam_state(h5::require_group(group, "adam"), adam_);
   h5::write_int_attr(group, "weights_version", version_);
   h5::write_int_attr(group, "fragments_consumed", fragments_consumed_);
+  loss_->save(group);
 }
 
 void Impala::load(h5::Location group) {
@@ -226,6 +221,7 @@ void Impala::load(h5::Location group) {
   // Actors sample with the loaded weights. With broadcast_interval > 1 the run's last
   // broadcast may have been older than these, so only interval 1 resumes bit for bit.
   weights_->publish(version_ - version_ % config_.broadcast_interval);
+  loss_->load(group);
 }
 
 void Impala::save_sampler(h5::Location group) const { actors_->save(group); }

@@ -21,7 +21,9 @@
 // state); save_sampler() every actor's environments and generator (ActorPool). Resuming
 // repeats a run bit for bit in lock-step mode with broadcast_interval 1.
 //
-// Appo derives from this class and replaces the policy term (virtual hooks below).
+// The policy part of the loss is a VtracePolicyLoss (vtrace_policy_loss.h): IMPALA's policy
+// gradient by default, APPO's clipped surrogate, target network and KL for `appo`
+// (algorithms/appo/appo.h), so each algorithm's loss reads in one place.
 #pragma once
 
 #include <chrono>
@@ -36,6 +38,7 @@
 #include "algorithms/common/weight_broadcast.h"
 #include "algorithms/impala/impala_config.h"
 #include "algorithms/impala/impala_loss.h"
+#include "algorithms/impala/vtrace_policy_loss.h"
 #include "core/algorithm.h"
 #include "core/nn/adam.h"
 #include "core/nn/categorical.h"
@@ -43,9 +46,12 @@
 
 namespace uavmarl {
 
-class Impala : public Algorithm {
+class Impala final : public Algorithm {
  public:
-  explicit Impala(const TrainContext& context, const std::string& prefix = "impala");
+  // PREFIX: the key section ("impala", "appo"); POLICY_LOSS: the policy part of the loss
+  // (null: IMPALA's).
+  explicit Impala(const TrainContext& context, const std::string& prefix = "impala",
+                  std::unique_ptr<VtracePolicyLoss> policy_loss = nullptr);
   ~Impala() override;
 
   IterationStats train_iteration() override;
@@ -62,57 +68,20 @@ class Impala : public Algorithm {
   int actor_threads() const { return actors_->actor_threads(); }
   // Stops the actor threads (the destructor does too).
   void stop_actors() { actors_->stop(); }
+  const VtracePolicyLoss& policy_loss() const { return *loss_; }
+  const ImpalaConfig& config() const { return config_; }
 
- protected:
-  // Sums over one pass of the batch, each already divided by the batch's samples.
-  struct PassSums {
-    double policy_loss = 0, value_loss = 0, entropy = 0, kl = 0, extra = 0;
-  };
-
-  // Called before V-trace on each fragment, with its observations as a matrix.
-  virtual void begin_fragment(const RolloutFragment& fragment,
-                              const nn::ConstMatrixMap<float>& obs) {
-    (void)fragment;
-    (void)obs;
-  }
-  // V-trace's target policy log-probabilities of the fragment's actions: the learner's
-  // own (IMPALA).
-  virtual std::span<const float> vtrace_target_logp() const {
-    return {logp_.data(), static_cast<size_t>(logp_.size())};
-  }
-  // Sample K's policy loss and d loss / d logp; SUMS.extra may accumulate an algorithm's
-  // own statistic (already divided by the batch's samples: INV_SAMPLES).
-  virtual PolicyTerm policy_term(int k, double pg_advantage, double logp, double behaviour_logp,
-                                 double inv_samples, PassSums& sums);
-  // Adds any further gradient into LOGITS_GRAD (the policy distribution is current_) and
-  // the KL the curve reports into SUMS.kl.
-  virtual void add_policy_extras(double inv_samples, nn::MatrixRef<float> logits_grad,
-                                 PassSums& sums) {
-    (void)inv_samples;
-    (void)logits_grad;
-    (void)sums;
-  }
-  // IMPALA computes no KL: its column is NaN.
-  virtual bool computes_kl() const { return false; }
-  // After each learner update (version_ already incremented).
-  virtual void after_update(const PassSums& last_pass) { (void)last_pass; }
-  // Scalars after the shared ones; in the order of extra_scalar_names().
-  virtual std::vector<std::string> extra_scalar_names() const { return {}; }
-  virtual void append_extra_scalars(const PassSums& mean, std::vector<double>& out) const {
-    (void)mean;
-    (void)out;
-  }
-
+ private:
   ImpalaConfig config_;
   TrainSettings train_;
   ActorCritic net_;
   nn::Adam<float> adam_;
   int64_t version_ = 0;             // learner updates so far
   nn::Categorical<float> current_;  // the learner's policy on the fragment being trained
+  std::unique_ptr<VtracePolicyLoss> loss_;
 
- private:
-  PassSums train_pass();
-  void learn_fragment(const RolloutFragment& fragment, double inv_samples, PassSums& sums);
+  LossSums train_pass();
+  void learn_fragment(const RolloutFragment& fragment, double inv_samples, LossSums& sums);
 
   int obs_size_ = 0;
   int batch_fragments_ = 1;

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "algorithms/appo/appo.h"
+#include "algorithms/appo/appo_policy_loss.h"
 #include "algorithms/impala/impala.h"
 #include "core/exec/threads.h"
 #include "core/io/file.h"
@@ -192,15 +193,17 @@ TEST(ImpalaCheckpoint, LoadRestoresWeightsOptimizerAndCounters) {
 TEST(Appo, TheTargetNetworkFollowsThePolicyEveryTargetUpdateFreqUpdates) {
   test::AsyncTestWorld world(
       Overrides{{"train.deterministic", "true"}, {"appo.target_update_freq", "2"}});
-  Appo appo(world.context());
+  const auto appo_learner = make_appo(world.context());
+  Impala& appo = *appo_learner;
+  const auto& loss = dynamic_cast<const AppoPolicyLoss&>(appo.policy_loss());
   nn::ParameterSet<float> initial;
   nn::Mlp<float> initial_actor(
       initial, "actor", nn::MlpSpec::tanh_net(Env::observation_size(world.env), {32, 32}, 5));
-  copy_values_by_name(appo.target_parameters(), initial);
+  copy_values_by_name(loss.target_parameters(), initial);
   appo.train_iteration();  // one update: not yet
-  EXPECT_TRUE(same_values(initial, appo.target_parameters()));
+  EXPECT_TRUE(same_values(initial, loss.target_parameters()));
   appo.train_iteration();  // two: copied
-  EXPECT_FALSE(same_values(initial, appo.target_parameters()));
+  EXPECT_FALSE(same_values(initial, loss.target_parameters()));
   const IterationStats stats = appo.train_iteration();
   EXPECT_TRUE(std::isfinite(stats.scalars[scalar_index(appo, "kl")]));
   EXPECT_GE(stats.scalars[scalar_index(appo, "kl")], 0.0);
@@ -214,12 +217,14 @@ TEST(Appo, KlCoefficientAdaptsWhenTheKlLossIsOn) {
   // is 0 < kl_target / 2: the coefficient halves after each update.
   test::AsyncTestWorld world(
       Overrides{{"train.deterministic", "true"}, {"appo.use_kl_loss", "true"}});
-  Appo appo(world.context());
-  EXPECT_DOUBLE_EQ(appo.kl_coeff(), 1.0);
+  const auto appo_learner = make_appo(world.context());
+  Impala& appo = *appo_learner;
+  const auto& loss = dynamic_cast<const AppoPolicyLoss&>(appo.policy_loss());
+  EXPECT_DOUBLE_EQ(loss.kl_coeff(), 1.0);
   appo.train_iteration();
-  EXPECT_DOUBLE_EQ(appo.kl_coeff(), 0.5);
+  EXPECT_DOUBLE_EQ(loss.kl_coeff(), 0.5);
   const IterationStats stats = appo.train_iteration();
-  EXPECT_DOUBLE_EQ(appo.kl_coeff(), 0.25);
+  EXPECT_DOUBLE_EQ(loss.kl_coeff(), 0.25);
   EXPECT_DOUBLE_EQ(stats.scalars[scalar_index(appo, "kl_coeff")], 0.5);  // the one used
 
   test::ScratchDir dir;
@@ -227,11 +232,12 @@ TEST(Appo, KlCoefficientAdaptsWhenTheKlLossIsOn) {
     auto file = h5::File::create(dir.file("c.h5"));
     appo.save(h5::create_group(file, "checkpoint"));
   }
-  Appo restored(world.context());
+  const auto restored = make_appo(world.context());
   auto file = h5::File::open_read_only(dir.file("c.h5"));
-  restored.load(h5::open_group(file, "checkpoint"));
-  EXPECT_DOUBLE_EQ(restored.kl_coeff(), 0.25);
-  EXPECT_TRUE(same_values(appo.target_parameters(), restored.target_parameters()));
+  restored->load(h5::open_group(file, "checkpoint"));
+  const auto& restored_loss = dynamic_cast<const AppoPolicyLoss&>(restored->policy_loss());
+  EXPECT_DOUBLE_EQ(restored_loss.kl_coeff(), 0.25);
+  EXPECT_TRUE(same_values(loss.target_parameters(), restored_loss.target_parameters()));
 }
 
 }  // namespace
