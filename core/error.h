@@ -1,4 +1,4 @@
-// The two kinds of failure a user can see, mapped to exit codes once, in cli/main.cpp:
+// The two kinds of failure a user can see, mapped to exit codes once, in cli/dispatch.cpp:
 // UsageError -> 2 (bad option, key, value or input file; the message names it and says
 // what is allowed), RunError -> 1 (the run itself failed).
 #pragma once

@@ -65,22 +65,23 @@ void check_text(std::string_view text, std::string_view source) {
   }
 }
 
-std::string read_text_file(const std::string& path) {
+std::string read_text_file(const std::string& path, std::string_view kind) {
   namespace fs = std::filesystem;
+  const std::string what(kind);
   std::error_code error;
   const auto status = fs::status(path, error);
-  if (!fs::exists(status)) throw UsageError("config file '" + path + "' not found");
+  if (!fs::exists(status)) throw UsageError(what + " '" + path + "' not found");
   if (fs::is_directory(status)) {
-    throw UsageError("config file '" + path + "' is a directory, not a file");
+    throw UsageError(what + " '" + path + "' is a directory, not a file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw UsageError("cannot read config file '" + path + "': " + std::strerror(errno));
+    throw UsageError("cannot read " + what + " '" + path + "': " + std::strerror(errno));
   }
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (in.bad()) {
-    throw UsageError("cannot read config file '" + path + "': " + std::strerror(errno));
+    throw UsageError("cannot read " + what + " '" + path + "': " + std::strerror(errno));
   }
   std::string text = std::move(bytes).str();
   check_text(text, path);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/config/text_file.h"
 #include "core/embedded.h"
 #include "core/env/projection.h"
 #include "core/error.h"
@@ -38,13 +39,6 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return fields;
 }
 
-bool looks_binary(std::string_view text) {
-  for (unsigned char ch : text) {
-    if (ch == 0) return true;
-  }
-  return false;
-}
-
 double parse_degrees(const std::string& text, const std::string& where, const char* what,
                      double limit) {
   char* end = nullptr;
@@ -66,9 +60,7 @@ FacilityRole parse_role(const std::string& text, const std::string& where) {
 }
 
 std::vector<Facility> parse_facilities(std::string_view csv_text, const std::string& origin) {
-  if (looks_binary(csv_text)) {
-    throw UsageError(origin + ": is a binary file, not a scenario CSV (name,role,lat,lon)");
-  }
+  config::check_text(csv_text, origin);  // a binary file is named, with its line
   std::vector<Facility> facilities;
   std::istringstream in{std::string(csv_text)};
   std::string line;
@@ -102,14 +94,6 @@ std::vector<Facility> parse_facilities(std::string_view csv_text, const std::str
   return facilities;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError("--scenario.file: cannot open '" + path + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 std::vector<Facility> take_role(const std::vector<Facility>& all, FacilityRole role, int count,
                                 const std::string& origin, const char* role_name, const char* key) {
   std::vector<Facility> chosen;
@@ -140,7 +124,8 @@ std::shared_ptr<const Scenario> Scenario::load(const EnvConfig& config) {
   if (config.scenario_file.empty()) {
     return from_csv(embedded::kBrusselsFacilitiesCsv, "built-in Brussels scenario", config);
   }
-  return from_csv(read_file(config.scenario_file), config.scenario_file, config);
+  return from_csv(config::read_text_file(config.scenario_file, "scenario file"),
+                  config.scenario_file, config);
 }
 
 std::shared_ptr<const Scenario> Scenario::from_csv(std::string_view csv_text,
