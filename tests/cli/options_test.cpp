@@ -7,12 +7,12 @@
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
 #include "core/error.h"
-#include "tests/core/config/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::cli {
 namespace {
 
-using uavmarl::testing::TempDir;
+using uavmarl::test::ScratchDir;
 
 config::Schema full_schema() {
   config::Schema schema;
@@ -91,7 +91,7 @@ TEST(ParseCommandLine, CommandOptionsAndCommonLists) {
 }
 
 TEST(ParseCommandLine, PrecedenceDefaultPresetFilesInOrderCommandLine) {
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string first = dir.write("a.ini",
                                       "[tasks]\ndeadline_urgent = 30\ndeadline_standard = 60\n"
                                       "[fleet]\nsize = 4\n");
@@ -152,7 +152,7 @@ TEST(ParseCommandLine, BadPresetOrFileIsAUsageError) {
   EXPECT_EQ(parse_error({"--preset", "paper"}).rfind("unknown preset 'paper'", 0), 0u);
   EXPECT_EQ(parse_error({"--config", "/no/such/file.ini"}),
             "config file '/no/such/file.ini' not found");
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string bad = dir.write("bad.ini", "[fleet]\nsize = 3\nsise = 4\n");
   EXPECT_EQ(parse_error({"--config", bad}),
             "unknown key 'fleet.sise' (origin: " + bad + ":3); did you mean fleet.size?");

@@ -30,22 +30,4 @@ CommandResult run_shell(const std::string& command) {
   return result;
 }
 
-ScratchDir::ScratchDir() {
-  static std::atomic<int> counter{0};
-  path_ = (std::filesystem::temp_directory_path() /
-           ("uavmarl_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++)))
-              .string();
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
-void ScratchDir::write(const std::string& name, const std::string& content) const {
-  std::ofstream(file(name), std::ios::binary) << content;
-}
-
 }  // namespace uavmarl::test

@@ -2,6 +2,8 @@
 // exit code: the command-line tests check messages and exit codes end to end.
 #pragma once
 
+#include "tests/support/scratch_dir.h"  // the scratch directory most command tests use
+
 #include <string>
 
 namespace uavmarl::test {
@@ -16,20 +18,5 @@ CommandResult run_shell(const std::string& command);
 
 // `arguments` is appended to the binary's path as shell words; runs in `directory`.
 CommandResult run_uavmarl(const std::string& arguments, const std::string& directory = ".");
-
-// A fresh empty directory under the system temp dir, removed by the destructor.
-class ScratchDir {
- public:
-  ScratchDir();
-  ~ScratchDir();
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::string& path() const { return path_; }
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-  void write(const std::string& name, const std::string& content) const;
-
- private:
-  std::string path_;
-};
 
 }  // namespace uavmarl::test

@@ -8,12 +8,12 @@
 #include "core/io/group.h"
 #include "core/nn/init.h"
 #include "core/nn/mlp.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::nn {
 namespace {
 
-using h5::testing::TempDir;
+using test::ScratchDir;
 
 template <class S>
 void fill(ParameterSet<S>& params, std::uint64_t seed) {
@@ -28,7 +28,7 @@ TYPED_TEST_SUITE(ParameterRoundTrip, Scalars);
 
 TYPED_TEST(ParameterRoundTrip, ValuesComeBackBitForBit) {
   using S = TypeParam;
-  const TempDir dir;
+  const ScratchDir dir;
   ParameterSet<S> saved;
   Mlp<S> actor(saved, "actor", MlpSpec{6, {8, 4}, 5});
   fill(saved, 1);
@@ -47,7 +47,7 @@ TYPED_TEST(ParameterRoundTrip, ValuesComeBackBitForBit) {
 
 TYPED_TEST(ParameterRoundTrip, AdamStateComesBackBitForBit) {
   using S = TypeParam;
-  const TempDir dir;
+  const ScratchDir dir;
   ParameterSet<S> params;
   Mlp<S> net(params, "net", MlpSpec{3, {4}, 2});
   fill(params, 2);
@@ -73,7 +73,7 @@ TYPED_TEST(ParameterRoundTrip, AdamStateComesBackBitForBit) {
 }
 
 TEST(ParameterIo, TensorsAreRowMajorOutByInAsNumpyReadsThem) {
-  const TempDir dir;
+  const ScratchDir dir;
   ParameterSet<float> params;
   Parameter<float>& w = params.add("pi/weight", 2, 3);
   w.value << 1, 2, 3, 4, 5, 6;
@@ -85,7 +85,7 @@ TEST(ParameterIo, TensorsAreRowMajorOutByInAsNumpyReadsThem) {
 }
 
 TEST(ParameterIo, SavingAgainOverwritesInPlace) {
-  const TempDir dir;
+  const ScratchDir dir;
   ParameterSet<float> params;
   params.add("w", 2, 2).value.setConstant(1.0f);
   h5::File file = h5::File::create(dir / "ckpt.h5");
@@ -109,7 +109,7 @@ std::string load_error(const std::filesystem::path& path, ParameterSet<float>& p
 }
 
 TEST(ParameterIo, AnotherNetworkShapeIsAUsageErrorNamingTensorAndShapes) {
-  const TempDir dir;
+  const ScratchDir dir;
   {
     ParameterSet<float> saved;
     Mlp<float> actor(saved, "actor", MlpSpec{48, {16}, 5});  // 8 UAVs' observation size
@@ -128,7 +128,7 @@ TEST(ParameterIo, AnotherNetworkShapeIsAUsageErrorNamingTensorAndShapes) {
 }
 
 TEST(ParameterIo, AMissingTensorIsAUsageErrorNamingIt) {
-  const TempDir dir;
+  const ScratchDir dir;
   {
     ParameterSet<float> saved;
     Mlp<float> actor(saved, "actor", MlpSpec{4, {3}, 2});
@@ -144,7 +144,7 @@ TEST(ParameterIo, AMissingTensorIsAUsageErrorNamingIt) {
 }
 
 TEST(ParameterIo, AnotherElementTypeIsARunError) {
-  const TempDir dir;
+  const ScratchDir dir;
   ParameterSet<double> saved;
   saved.add("w", 2, 2);
   h5::File file = h5::File::create(dir / "ckpt.h5");
@@ -155,7 +155,7 @@ TEST(ParameterIo, AnotherElementTypeIsARunError) {
 }
 
 TEST(ParameterIo, AGroupWithoutAdamStateIsAUsageError) {
-  const TempDir dir;
+  const ScratchDir dir;
   ParameterSet<float> params;
   params.add("w", 1, 1);
   Adam<float> adam(params);

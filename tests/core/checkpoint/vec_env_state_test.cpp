@@ -17,12 +17,12 @@
 #include "core/io/file.h"
 #include "core/io/group.h"
 #include "tests/core/env/env_test_helpers.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl {
 namespace {
 
-using h5::testing::TempDir;
+using test::ScratchDir;
 
 constexpr int kEnvs = 3;
 constexpr int kFleet = 4;
@@ -168,7 +168,7 @@ std::string error_of(Fn&& fn) {
 }
 
 TEST(VecEnvState, ResumesBitForBitMidRunAcrossEpisodeResets) {
-  const TempDir dir;
+  const ScratchDir dir;
   VecEnv original = make_vec();
   Rng rng(11);
   const Counts before = run(original, rng, 40);
@@ -193,7 +193,7 @@ TEST(VecEnvState, ResumesBitForBitMidRunAcrossEpisodeResets) {
 }
 
 TEST(VecEnvState, ResumesFromStepZero) {
-  const TempDir dir;
+  const ScratchDir dir;
   VecEnv original = make_vec();
   save(dir / "c.h5", original);
   VecEnv restored = make_vec(short_config(), kEnvs, kSeed);
@@ -204,7 +204,7 @@ TEST(VecEnvState, ResumesFromStepZero) {
 }
 
 TEST(VecEnvState, ResumesRightAfterAnEpisodeEnded) {
-  const TempDir dir;
+  const ScratchDir dir;
   VecEnv original = make_vec();
   Rng rng(3);
   std::vector<int8_t> actions(original.agents());
@@ -223,7 +223,7 @@ TEST(VecEnvState, ResumesRightAfterAnEpisodeEnded) {
 }
 
 TEST(VecEnvState, RestoredStateSavesToTheSameState) {
-  const TempDir dir;
+  const ScratchDir dir;
   VecEnv original = make_vec();
   Rng rng(8);
   run(original, rng, 17);
@@ -255,7 +255,7 @@ TEST(VecEnvState, RestoredStateSavesToTheSameState) {
 }
 
 TEST(VecEnvState, OtherEnvironmentCountOrFleetSizeIsAUsageErrorNamingBoth) {
-  const TempDir dir;
+  const ScratchDir dir;
   save(dir / "c.h5", make_vec());
   VecEnv fewer = make_vec(short_config(), 2);
   EXPECT_NE(error_of<UsageError>([&] {
@@ -270,7 +270,7 @@ TEST(VecEnvState, OtherEnvironmentCountOrFleetSizeIsAUsageErrorNamingBoth) {
 }
 
 TEST(VecEnvState, OtherConfigurationOrSeedIsAUsageErrorNamingTheKey) {
-  const TempDir dir;
+  const ScratchDir dir;
   save(dir / "c.h5", make_vec());
   EnvConfig c = short_config();
   c.max_active = 12;
@@ -300,7 +300,7 @@ void replace_dataset(const std::filesystem::path& path, const std::string& name,
 }
 
 TEST(VecEnvState, DamagedGroupIsARunErrorAndLeavesTheVecEnvAlone) {
-  const TempDir dir;
+  const ScratchDir dir;
   VecEnv original = make_vec();
   Rng rng(4);
   run(original, rng, 10);

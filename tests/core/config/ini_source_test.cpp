@@ -2,16 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <filesystem>
 
 #include "core/config/text_file.h"
 #include "core/error.h"
-#include "tests/core/config/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::config {
 namespace {
 
-using uavmarl::testing::TempDir;
+using uavmarl::test::ScratchDir;
 
 Schema test_schema() {
   Schema schema;
@@ -33,7 +35,7 @@ std::string apply_error(const std::string& path) {
 }
 
 TEST(ApplyIniFile, SetsKeysWithFileAndLineAsOrigin) {
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string path =
       dir.write("x.ini", "# experiment\n[fleet]\nsize = 12\n\n[tasks]\narrival_rate = 0.3\n");
   Config config(test_schema());
@@ -46,37 +48,37 @@ TEST(ApplyIniFile, SetsKeysWithFileAndLineAsOrigin) {
 }
 
 TEST(ApplyIniFile, UnknownKeyNamesFileAndLine) {
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string path = dir.write("x.ini", "[fleet]\nsize = 12\n[tasks]\narival_rate = 0.3\n");
   EXPECT_EQ(apply_error(path), "unknown key 'tasks.arival_rate' (origin: " + path +
                                    ":4); did you mean tasks.arrival_rate?");
 }
 
 TEST(ApplyIniFile, BadValueNamesFileAndLine) {
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string path = dir.write("x.ini", "[fleet]\n\nsize = -1  # oops\n");
   EXPECT_EQ(apply_error(path),
             "fleet.size: '-1' is out of range (origin: " + path + ":3); allowed: integer >= 1");
 }
 
 TEST(ApplyIniFile, MalformedLineNamesFileAndLine) {
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string path = dir.write("x.ini", "[fleet]\nsize: 12\n");
   EXPECT_EQ(apply_error(path),
             path + ":2: expected 'key = value', '[section]' or a comment, got 'size: 12'");
 }
 
 TEST(ApplyIniFile, MissingFileAndDirectory) {
-  const TempDir dir;
-  EXPECT_EQ(apply_error(dir.path("nope.ini")),
-            "config file '" + dir.path("nope.ini") + "' not found");
-  std::filesystem::create_directory(dir.path("sub"));
-  EXPECT_EQ(apply_error(dir.path("sub")),
-            "config file '" + dir.path("sub") + "' is a directory, not a file");
+  const ScratchDir dir;
+  EXPECT_EQ(apply_error(dir.file("nope.ini")),
+            "config file '" + dir.file("nope.ini") + "' not found");
+  std::filesystem::create_directory(dir.file("sub"));
+  EXPECT_EQ(apply_error(dir.file("sub")),
+            "config file '" + dir.file("sub") + "' is a directory, not a file");
 }
 
 TEST(ApplyIniFile, UnreadableFile) {
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string path = dir.write("locked.ini", "[fleet]\nsize = 3\n");
   std::filesystem::permissions(path, std::filesystem::perms::none);
   if (std::ifstream(path).good()) GTEST_SKIP() << "running as root: permissions not enforced";
@@ -84,7 +86,7 @@ TEST(ApplyIniFile, UnreadableFile) {
 }
 
 TEST(ApplyIniFile, BinaryFileIsRefused) {
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string hdf5 = dir.write("model.h5", std::string("\x89HDF\r\n\x1a\n\0\0\0", 11));
   EXPECT_EQ(apply_error(hdf5), hdf5 + ":1: not a text file (invalid UTF-8)");
   const std::string nul = dir.write("nul.ini", std::string("[fleet]\nsize = 3\0\n", 17));
@@ -94,14 +96,14 @@ TEST(ApplyIniFile, BinaryFileIsRefused) {
 }
 
 TEST(ApplyIniFile, EmptyFileChangesNothing) {
-  const TempDir dir;
+  const ScratchDir dir;
   Config config(test_schema());
   apply_ini_file(config, dir.write("empty.ini", ""));
   EXPECT_EQ(config, Config(test_schema()));
 }
 
 TEST(ApplyIniFile, LaterFilesWin) {
-  const TempDir dir;
+  const ScratchDir dir;
   const std::string first = dir.write("a.ini", "[fleet]\nsize = 4\n[tasks]\nmax_active = 5\n");
   const std::string second = dir.write("b.ini", "fleet.size = 6\n");
   Config config(test_schema());

@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "core/io/file.h"
 #include "core/io/table_io.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
@@ -25,7 +25,7 @@ void append_iterations(AppendableTable& curve, std::int64_t first, std::int64_t 
 }
 
 TEST(AppendableTable, RowsAreReadableAfterEveryAppendWhileTheFileIsOpen) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "c.h5");
   AppendableTable curve = AppendableTable::create(file, "train/curve", kCurveSchema);
   EXPECT_EQ(curve.rows(), 0u);
@@ -38,7 +38,7 @@ TEST(AppendableTable, RowsAreReadableAfterEveryAppendWhileTheFileIsOpen) {
 }
 
 TEST(AppendableTable, ReopenedTableContinuesWhereItStopped) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   constexpr std::int64_t kFirstRun = 250;  // more than one chunk
   {
     File file = File::create(dir / "c.h5");
@@ -64,7 +64,7 @@ TEST(AppendableTable, ReopenedTableContinuesWhereItStopped) {
 }
 
 TEST(AppendableTable, TruncateDropsTheRowsAfterACheckpoint) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "c.h5");
   AppendableTable curve = AppendableTable::create(file, "train/curve", kCurveSchema);
   append_iterations(curve, 0, 8);
@@ -75,7 +75,7 @@ TEST(AppendableTable, TruncateDropsTheRowsAfterACheckpoint) {
 }
 
 TEST(AppendableTable, AppendsAWholeTableWithTheSameSchema) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "c.h5");
   AppendableTable curve = AppendableTable::create(file, "train/curve", kCurveSchema);
   Table rows(kCurveSchema);
@@ -92,7 +92,7 @@ TEST(AppendableTable, AppendsAWholeTableWithTheSameSchema) {
 }
 
 TEST(AppendableTable, OpeningAFixedSizeTableIsARunError) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "c.h5");
   Table fixed(kCurveSchema);
   fixed.add_row(0, 1.0, 0.1, false, "a");

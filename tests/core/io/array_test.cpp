@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "core/io/file.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
@@ -19,7 +19,7 @@ using ArrayTypes = ::testing::Types<std::int8_t, std::int16_t, std::int32_t, std
 TYPED_TEST_SUITE(ArrayRoundTrip, ArrayTypes);
 
 TYPED_TEST(ArrayRoundTrip, ThreeDimensionsKeepShapeAndValues) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const std::vector<hsize_t> dims = {50, 7, 2};  // [T, N, 2], like trajectory positions
   std::vector<TypeParam> values(50 * 7 * 2);
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<TypeParam>(i % 100);
@@ -35,7 +35,7 @@ TYPED_TEST(ArrayRoundTrip, ThreeDimensionsKeepShapeAndValues) {
 }
 
 TEST(Array, ZeroLengthAndScalarShapesRoundTrip) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "a.h5");
   write_array<float>(file, "rewards", nullptr, {0, 4});
   const double scalar = 2.5;
@@ -50,7 +50,7 @@ TEST(Array, ZeroLengthAndScalarShapesRoundTrip) {
 }
 
 TEST(Array, LargeArrayIsSplitIntoChunks) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "a.h5");
   std::vector<float> weights(512 * 1024);
   std::iota(weights.begin(), weights.end(), 0.0f);
@@ -59,7 +59,7 @@ TEST(Array, LargeArrayIsSplitIntoChunks) {
 }
 
 TEST(Array, ReadingAsAnotherElementTypeIsARunError) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "a.h5");
   const std::vector<std::int16_t> positions = {1, 2, 3};
   write_array<std::int16_t>(file, "positions", positions.data(), {3});
@@ -69,7 +69,7 @@ TEST(Array, ReadingAsAnotherElementTypeIsARunError) {
 }
 
 TEST(Array, SpanOfTheWrongSizeIsRejected) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "a.h5");
   const std::vector<double> values = {1, 2, 3};
   EXPECT_THROW(write_array<double>(file, "x", std::span<const double>(values), {2, 2}),

@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 #include "core/io/attribute.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
@@ -26,7 +26,7 @@ void write_marked_file(const fs::path& path, const std::string& marker) {
 }
 
 TEST(AtomicOutputFile, WritesToPartialAndRenamesOnCommit) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const fs::path final_path = dir / "results" / "exp" / "ppo-n4-l1-s0.h5";
   AtomicOutputFile output(final_path, ExistingFile::kRefuse);
   EXPECT_EQ(output.partial_path(), dir / "results" / "exp" / "ppo-n4-l1-s0.h5.partial");
@@ -39,7 +39,7 @@ TEST(AtomicOutputFile, WritesToPartialAndRenamesOnCommit) {
 }
 
 TEST(AtomicOutputFile, DroppedWithoutCommitRemovesThePartialFile) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const fs::path final_path = dir / "run.h5";
   try {
     AtomicOutputFile output(final_path, ExistingFile::kRefuse);
@@ -52,7 +52,7 @@ TEST(AtomicOutputFile, DroppedWithoutCommitRemovesThePartialFile) {
 }
 
 TEST(AtomicOutputFile, ExistingFileIsRefusedWithoutOverwrite) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const fs::path final_path = dir / "run.h5";
   write_marked_file(final_path, "old");
   try {
@@ -68,7 +68,7 @@ TEST(AtomicOutputFile, ExistingFileIsRefusedWithoutOverwrite) {
 }
 
 TEST(AtomicOutputFile, OverwriteReplacesTheOldFileOnlyAtCommit) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const fs::path final_path = dir / "run.h5";
   write_marked_file(final_path, "old");
   {
@@ -86,7 +86,7 @@ TEST(AtomicOutputFile, OverwriteReplacesTheOldFileOnlyAtCommit) {
 }
 
 TEST(AtomicOutputFile, DirectoryBelowARegularFileIsAUsageErrorNamingIt) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   std::ofstream(dir / "plain") << "a file, not a directory\n";
   const fs::path final_path = dir / "plain" / "sub" / "run.h5";
   try {
@@ -99,13 +99,13 @@ TEST(AtomicOutputFile, DirectoryBelowARegularFileIsAUsageErrorNamingIt) {
 }
 
 TEST(AtomicOutputFile, ExistingDirectoryAtTheFinalPathIsAUsageError) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   fs::create_directories(dir / "run.h5");
   EXPECT_THROW(AtomicOutputFile(dir / "run.h5", ExistingFile::kReplace), UsageError);
 }
 
 TEST(AtomicOutputFile, KeptPartialFileIsReopenedToResume) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const fs::path final_path = dir / "run.h5";
   {
     AtomicOutputFile output(final_path, ExistingFile::kRefuse);
@@ -123,7 +123,7 @@ TEST(AtomicOutputFile, KeptPartialFileIsReopenedToResume) {
 }
 
 TEST(AtomicOutputFile, MovedFileIsCommittedOnceByItsNewOwner) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   AtomicOutputFile first(dir / "run.h5", ExistingFile::kRefuse);
   AtomicOutputFile second = std::move(first);
   write_string_attr(second.file(), "marker", "moved");

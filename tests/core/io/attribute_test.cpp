@@ -9,13 +9,13 @@
 #include "core/io/dataset.h"
 #include "core/io/file.h"
 #include "core/io/group.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
 
 TEST(Attribute, EveryKindRoundTripsOnFileGroupAndDataset) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const std::string config = "[env]\nfleet = 4\n# caf\xC3\xA9\n" + std::string(100000, 'x');
   {
     File file = File::create(dir / "a.h5");
@@ -43,7 +43,7 @@ TEST(Attribute, EveryKindRoundTripsOnFileGroupAndDataset) {
 }
 
 TEST(Attribute, WritingAgainReplacesTheValueAndItsKind) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "a.h5");
   write_int_attr(file, "episodes", 10);
   write_int_attr(file, "episodes", 20);
@@ -54,7 +54,7 @@ TEST(Attribute, WritingAgainReplacesTheValueAndItsKind) {
 }
 
 TEST(Attribute, MissingOrWrongKindIsARunErrorNamingTheAttribute) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "a.h5");
   write_double_attr(file, "kl", 0.01);
   write_string_attr(file, "algorithm", "ppo");

@@ -11,7 +11,7 @@
 #include "core/io/group.h"
 #include "core/io/table_io.h"
 #include "tests/core/io/open_objects.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
@@ -29,7 +29,7 @@ class ErrorPath : public ::testing::Test {
     ASSERT_EQ(testing::open_objects(file_), 0);
   }
 
-  const testing::TempDir dir_;
+  const test::ScratchDir dir_;
   File file_ = File::create(dir_ / "e.h5");
 };
 

@@ -7,13 +7,13 @@
 #include "core/error.h"
 #include "core/io/array.h"
 #include "core/io/file.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
 
 TEST(Group, NestedPathCreatesIntermediateGroups) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "g.h5");
   create_group(file, "eval/trajectories/0");
   create_group(file, "eval/trajectories/1");
@@ -26,7 +26,7 @@ TEST(Group, NestedPathCreatesIntermediateGroups) {
 }
 
 TEST(Group, ExistsIsFalseForMissingPartsWithoutThrowing) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "g.h5");
   const std::vector<std::int8_t> data = {1};
   write_array<std::int8_t>(file, "train/actions", data.data(), {1});
@@ -38,7 +38,7 @@ TEST(Group, ExistsIsFalseForMissingPartsWithoutThrowing) {
 }
 
 TEST(Group, CreateExistingOrOpenMissingIsARunError) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "g.h5");
   create_group(file, "scenario");
   EXPECT_THROW(create_group(file, "scenario"), RunError);
@@ -54,7 +54,7 @@ TEST(Group, CreateExistingOrOpenMissingIsARunError) {
 }
 
 TEST(File, OpeningAMissingOrNonHdf5FileIsARunErrorNamingIt) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   try {
     File::open_read_only(dir / "absent.h5");
     FAIL() << "expected RunError";
@@ -67,7 +67,7 @@ TEST(File, OpeningAMissingOrNonHdf5FileIsARunErrorNamingIt) {
 }
 
 TEST(File, ReadOnlyFileRejectsWrites) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File::create(dir / "g.h5").close();
   const File file = File::open_read_only(dir / "g.h5");
   EXPECT_THROW(create_group(file, "train"), RunError);

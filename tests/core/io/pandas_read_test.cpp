@@ -9,7 +9,7 @@
 #include "core/io/attribute.h"
 #include "core/io/file.h"
 #include "core/io/table_io.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
@@ -30,7 +30,7 @@ std::string read_text(const std::filesystem::path& path) {
 
 TEST(PandasRead, WrittenTableIsACleanDataFrame) {
   if (!python_has_h5py_and_pandas()) GTEST_SKIP() << kPython << " lacks h5py or pandas";
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const auto h5_path = dir / "run.h5";
   const auto out_path = dir / "frame.txt";
   {

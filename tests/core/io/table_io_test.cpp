@@ -9,7 +9,7 @@
 #include "core/io/dataset.h"
 #include "core/io/file.h"
 #include "core/io/group.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
@@ -57,7 +57,7 @@ StoredLayout stored_layout(const Dataset& dataset) {
 }
 
 TEST(TableIo, EveryColumnTypeRoundTrips) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   const Table written = every_type_table();
   {
     File file = File::create(dir / "t.h5");
@@ -73,7 +73,7 @@ TEST(TableIo, EveryColumnTypeRoundTrips) {
 }
 
 TEST(TableIo, ColumnsReadAsDoubleIntegerAndString) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "t.h5");
   write_table(file, "eval/episodes", every_type_table());
 
@@ -94,7 +94,7 @@ TEST(TableIo, ColumnsReadAsDoubleIntegerAndString) {
 }
 
 TEST(TableIo, WrongFieldOrKindIsARunErrorNamingFileAndField) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "t.h5");
   write_table(file, "eval/episodes", every_type_table());
   try {
@@ -112,7 +112,7 @@ TEST(TableIo, WrongFieldOrKindIsARunErrorNamingFileAndField) {
 }
 
 TEST(TableIo, EmptyTableKeepsItsSchema) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   Table empty;
   empty.add_column<std::int64_t>("episode");
   empty.add_column<std::string>("policy");
@@ -127,7 +127,7 @@ TEST(TableIo, EmptyTableKeepsItsSchema) {
 }
 
 TEST(TableIo, IsChunkedWithShuffleAndGzipLevelFour) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "t.h5");
   write_table(file, "eval/episodes", every_type_table());
   const StoredLayout layout = stored_layout(open_dataset(file, "eval/episodes"));
@@ -137,7 +137,7 @@ TEST(TableIo, IsChunkedWithShuffleAndGzipLevelFour) {
 }
 
 TEST(TableIo, ManyRowsSpanSeveralChunks) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   Table table;
   auto& step = table.add_column<std::int64_t>("step");
   auto& label = table.add_column<std::string>("label");
@@ -152,14 +152,14 @@ TEST(TableIo, ManyRowsSpanSeveralChunks) {
 }
 
 TEST(TableIo, WritingTwiceIsARunError) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "t.h5");
   write_table(file, "eval/episodes", every_type_table());
   EXPECT_THROW(write_table(file, "eval/episodes", every_type_table()), RunError);
 }
 
 TEST(TableIo, TableWithoutColumnsIsRejected) {
-  const testing::TempDir dir;
+  const test::ScratchDir dir;
   File file = File::create(dir / "t.h5");
   EXPECT_THROW(write_table(file, "nothing", Table()), std::invalid_argument);
   EXPECT_FALSE(exists(file, "nothing"));

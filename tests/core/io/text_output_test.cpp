@@ -8,13 +8,13 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "tests/core/io/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace uavmarl::io {
 namespace {
 
 using h5::ExistingFile;
-using h5::testing::TempDir;
+using test::ScratchDir;
 
 std::string contents(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -24,14 +24,14 @@ std::string contents(const std::filesystem::path& path) {
 }
 
 TEST(TextOutput, WritesTheWholeTextAndLeavesNoPartialFile) {
-  TempDir dir;
+  ScratchDir dir;
   write_text_atomically(dir / "sub/out.csv", "a,b\n1,2\n", ExistingFile::kRefuse);
   EXPECT_EQ(contents(dir / "sub/out.csv"), "a,b\n1,2\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "sub/out.csv.partial"));
 }
 
 TEST(TextOutput, AnExistingFileIsRefusedUnlessReplacing) {
-  TempDir dir;
+  ScratchDir dir;
   write_text_atomically(dir / "out.csv", "old\n", ExistingFile::kRefuse);
   try {
     write_text_atomically(dir / "out.csv", "new\n", ExistingFile::kRefuse);
@@ -45,7 +45,7 @@ TEST(TextOutput, AnExistingFileIsRefusedUnlessReplacing) {
 }
 
 TEST(TextOutput, AnUnwritablePlaceIsAUsageErrorNamingIt) {
-  TempDir dir;
+  ScratchDir dir;
   std::ofstream(dir / "plain") << "x";
   EXPECT_THROW(write_text_atomically(dir / "plain/out.csv", "x", ExistingFile::kRefuse),
                UsageError);
