@@ -22,6 +22,52 @@ double measure_once(VecEnv& envs, const std::vector<int8_t>& action_table, int s
   return static_cast<double>(steps) * envs.agents() / seconds;
 }
 
+// Where one thread's steps go: each phase's median time per environment step over the
+// repeats (bench rows "phase_<name>", ratio: the phase's share of the step). The clock
+// reads add to every phase, so the sum exceeds the untimed step; the shares still say
+// where the time goes.
+void add_phase_rows(const EnvConfig& config, const std::shared_ptr<const Scenario>& scenario,
+                    const EnvBenchOptions& options, const std::vector<int8_t>& action_table,
+                    std::vector<BenchRow>& rows) {
+  VecEnv envs(config, scenario, options.envs, 1);
+  envs.reset();
+  StepPhaseTimer timer;
+  envs.set_phase_timer(&timer);
+  size_t cursor = 0;
+  std::vector<std::vector<double>> per_phase(kStepPhaseCount);
+  tbb::task_arena one(1);
+  one.execute([&] {
+    for (int r = 0; r < options.repeats; ++r) {
+      timer.clear();
+      measure_once(envs, action_table, options.steps_per_repeat, cursor);
+      const double env_steps = static_cast<double>(options.steps_per_repeat) * options.envs;
+      for (int p = 0; p < kStepPhaseCount; ++p) {
+        per_phase[p].push_back(timer.seconds(static_cast<StepPhase>(p)) / env_steps * 1e9);
+      }
+    }
+  });
+  envs.set_phase_timer(nullptr);
+  const size_t first = rows.size();
+  double total = 0.0;
+  for (int p = 0; p < kStepPhaseCount; ++p) {
+    BenchRow row{"env",
+                 std::string("phase_") + step_phase_name(static_cast<StepPhase>(p)),
+                 config.fleet_size,
+                 1,
+                 0,
+                 0,
+                 0,
+                 0,
+                 "ns/env_step",
+                 0};
+    fill_statistics(row, per_phase[p]);
+    total += row.median;
+    rows.push_back(row);
+  }
+  for (size_t i = first; i < rows.size(); ++i)
+    rows[i].ratio = total > 0 ? rows[i].median / total : 0;
+}
+
 }  // namespace
 
 std::vector<BenchRow> bench_env(const EnvConfig& base, const EnvBenchOptions& options) {
@@ -54,6 +100,7 @@ std::vector<BenchRow> bench_env(const EnvConfig& base, const EnvBenchOptions& op
       row.ratio = single_thread > 0 ? row.median / single_thread : 0.0;  // speed-up vs 1 thread
       rows.push_back(row);
     }
+    if (options.phases) add_phase_rows(config, scenario, options, action_table, rows);
   }
   return rows;
 }

@@ -1,6 +1,8 @@
 // `uavmarl bench env`: simulator throughput in agent-steps per second, observations
 // included, on one thread and on all threads. Actions come from a table of uniform
-// random actions drawn beforehand, so the figure is the simulator's, not a policy's.
+// random actions drawn beforehand, so the figure is the simulator's, not a policy's. Then,
+// per fleet size, where a single-threaded step's time goes, phase by phase
+// (core/env/step_phases.h).
 #pragma once
 
 #include <vector>
@@ -16,6 +18,7 @@ struct EnvBenchOptions {
   int envs = 64;
   int steps_per_repeat = 4000;
   int repeats = 5;
+  bool phases = true;  // also the time per step phase, one thread (rows phase_<name>)
 };
 
 std::vector<BenchRow> bench_env(const EnvConfig& base, const EnvBenchOptions& options);

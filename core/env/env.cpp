@@ -51,6 +51,7 @@ int Env::observation_size(const EnvConfig& config) {
 }
 
 void Env::reset(uint64_t seed) {
+  if (phase_timer_) phase_timer_->start();
   state_.rng.reseed(seed);
   state_.step = 0;
   state_.next_task_id = 0;
@@ -78,6 +79,7 @@ void Env::reset(uint64_t seed) {
       state_.known[i * fleet_size_ + j] = {state_.uavs[j].cell, 0};
   }
   task_log_.clear();
+  lap(StepPhase::kReset);
 }
 
 StepResult Env::step(std::span<const int8_t> actions, std::span<float> rewards) {
@@ -88,6 +90,7 @@ StepResult Env::step(std::span<const int8_t> actions, std::span<float> rewards) 
     throw std::invalid_argument("Env::step: expected " + std::to_string(fleet_size_) +
                                 " actions and rewards");
   }
+  if (phase_timer_) phase_timer_->start();
   ++state_.step;  // 1
   std::fill(rewards_.begin(), rewards_.end(), 0.0);
   std::fill(step_rows_.begin(), step_rows_.end(), 0.0);
@@ -96,19 +99,27 @@ StepResult Env::step(std::span<const int8_t> actions, std::span<float> rewards) 
   if (potential_shaping) {
     for (int i = 0; i < fleet_size_; ++i) potential_before_[i] = potential(i);
   }
-  move_uavs(actions);                  // 2
-  check_deadlines();                   // 4, before service (the 2026-12-16 correction)
+  lap(StepPhase::kPrepare);
+  move_uavs(actions);  // 2
+  lap(StepPhase::kMove);
+  check_deadlines();  // 4, before service (the 2026-12-16 correction)
+  lap(StepPhase::kDeadlines);
   const bool serviced = serve_uavs();  // 3
-  update_inventories();                // 5
-  arrive();                            // 6
-  communicate();                       // 7
-  count_pending_by_depot();            // 8: pending after this step's arrival
-  state_.last = check_end();           // termination decides Phi(s') = 0
+  lap(StepPhase::kService);
+  update_inventories();  // 5
+  lap(StepPhase::kInventories);
+  arrive();  // 6
+  lap(StepPhase::kArrivals);
+  communicate();  // 7
+  lap(StepPhase::kCommunication);
+  count_pending_by_depot();   // 8: pending after this step's arrival
+  state_.last = check_end();  // termination decides Phi(s') = 0
   if (potential_shaping) {
     add_potential_shaping(state_.last.terminated);
   } else {
     add_proximity_rewards();
   }
+  lap(StepPhase::kRewards);
   state_.metrics.steps = state_.step;
   state_.metrics.mission_time_s += config_.step_s() + (serviced ? config_.service_s : 0.0);
   for (int i = 0; i < fleet_size_; ++i) {
@@ -130,6 +141,7 @@ StepResult Env::step(std::span<const int8_t> actions, std::span<float> rewards) 
           std::max(state_.metrics.delivered_per_uav_max, uav.delivered);
     }
   }
+  lap(StepPhase::kMetrics);
   return state_.last;
 }
 

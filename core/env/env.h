@@ -13,6 +13,7 @@
 #include "core/env/episode_metrics.h"
 #include "core/env/reward_rows.h"
 #include "core/env/scenario.h"
+#include "core/env/step_phases.h"
 #include "core/env/task.h"
 #include "core/random/rng.h"
 
@@ -155,6 +156,10 @@ class Env {
   void check_state(const EnvState& state) const;
   void import_state(const EnvState& state);
 
+  // Timing for `bench env`: every phase of step(), reset() and write_observations() adds
+  // its wall time to TIMER (null: off, the default). The timer must outlive its use.
+  void set_phase_timer(StepPhaseTimer* timer) { phase_timer_ = timer; }
+
   // Recording: keeps a row per task created (allocates; off by default).
   void set_record_tasks(bool on) { record_tasks_ = on; }
   const std::vector<TaskRecord>& task_log() const { return task_log_; }
@@ -240,6 +245,10 @@ class Env {
   mutable ObservationContext obs_context_;
   bool record_tasks_ = false;
   std::vector<TaskRecord> task_log_;
+  StepPhaseTimer* phase_timer_ = nullptr;
+  void lap(StepPhase phase) const {
+    if (phase_timer_) phase_timer_->lap(phase);
+  }
 };
 
 }  // namespace uavmarl

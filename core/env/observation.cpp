@@ -63,8 +63,10 @@ void Env::gather_observation_context() const {
 }
 
 void Env::write_observations(std::span<float> out) const {
+  if (phase_timer_) phase_timer_->start();
   gather_observation_context();
   for (int i = 0; i < fleet_size_; ++i) write_observation_in_context(i, out.data() + i * obs_size_);
+  lap(StepPhase::kObservations);
 }
 
 void Env::write_observation(int i, float* out) const {

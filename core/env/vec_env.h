@@ -53,6 +53,11 @@ class VecEnv {
   // Metrics of the episode environment k finished in the last step (valid when done).
   const EpisodeMetrics& finished_metrics(int k) const { return finished_[k]; }
   const Env& env(int k) const { return envs_[k]; }
+  // Every environment's phase timer (Env::set_phase_timer); only for single-threaded
+  // stepping, as the environments then share it.
+  void set_phase_timer(StepPhaseTimer* timer) {
+    for (Env& env : envs_) env.set_phase_timer(timer);
+  }
   uint64_t episode_seed(int k, uint64_t episode) const { return derive_seed(seed_, k, episode); }
   uint64_t seed() const { return seed_; }
   // Episodes environment k has started (its next episode is seeded with this index).
