@@ -29,6 +29,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 # oneDNN runs the bf16 matrix products on AMX (core/nn/gemm_bf16.cpp, nn.precision).
 find_package(dnnl 2.6 CONFIG QUIET)
@@ -63,6 +64,10 @@ embed_text_file(${CMAKE_SOURCE_DIR}/experiments/presets/paper-table.ini
                 kPaperTablePresetIni embedded_paper_table.cpp)
 embed_text_file(${CMAKE_SOURCE_DIR}/experiments/presets/rllib-defaults.ini
                 kRllibDefaultsPresetIni embedded_rllib_defaults.cpp)
+# The operations page of `uavmarl serve`: no file is read at run time, nothing fetched.
+embed_text_file(${CMAKE_SOURCE_DIR}/core/serve/page/index.html kServePageHtml embedded_serve_html.cpp)
+embed_text_file(${CMAKE_SOURCE_DIR}/core/serve/page/app.js kServePageJs embedded_serve_js.cpp)
+embed_text_file(${CMAKE_SOURCE_DIR}/core/serve/page/style.css kServePageCss embedded_serve_css.cpp)
 
 execute_process(COMMAND git rev-parse --short=12 HEAD
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -81,11 +86,15 @@ add_library(uavmarl_core SHARED
   ${UAVMARL_GENERATED_DIR}/embedded_brussels.cpp
   ${UAVMARL_GENERATED_DIR}/embedded_paper_table.cpp
   ${UAVMARL_GENERATED_DIR}/embedded_rllib_defaults.cpp
+  ${UAVMARL_GENERATED_DIR}/embedded_serve_html.cpp
+  ${UAVMARL_GENERATED_DIR}/embedded_serve_js.cpp
+  ${UAVMARL_GENERATED_DIR}/embedded_serve_css.cpp
   ${UAVMARL_GENERATED_DIR}/version.cpp)
 target_include_directories(uavmarl_core PUBLIC ${CMAKE_SOURCE_DIR})
 # HDF5 is public: core/io headers expose hid_t.
 target_link_libraries(uavmarl_core
-  PUBLIC Eigen3::Eigen TBB::tbb Boost::headers Threads::Threads ${HDF5_C_LIBRARIES})
+  PUBLIC Eigen3::Eigen TBB::tbb Boost::headers Threads::Threads nlohmann_json::nlohmann_json
+         ${HDF5_C_LIBRARIES})
 target_include_directories(uavmarl_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(uavmarl_core PRIVATE DNNL::dnnl ${OpenMP_CXX_LIBRARIES})
 

@@ -1,5 +1,5 @@
 // `uavmarl bench SUITE`: measured throughput, medians of repeated runs, printed as a
-// table and, with --out, written to /bench. Suites: env, nn, train.
+// table and, with --out, written to /bench. Suites: env, nn, train, serve.
 #include <cstdio>
 
 #include "cli/commands.h"
@@ -8,6 +8,7 @@
 #include "core/bench/bench_keys.h"
 #include "core/bench/env_bench.h"
 #include "core/bench/nn_bench.h"
+#include "core/bench/serve_bench.h"
 #include "core/bench/train_bench.h"
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
@@ -17,12 +18,15 @@
 #include "core/nn/precision.h"
 #include "core/results/bench_writer.h"
 #include "core/results/run_metadata.h"
+#include "core/serve/serve_keys.h"
+#include "core/serve/serve_policy.h"
 
 namespace uavmarl::cli {
 namespace {
 
-const CommandOptions kBenchOptions{.switches = {{"overwrite", "replace an existing --out file"}},
-                                   .values = {}};
+const CommandOptions kBenchOptions{
+    .switches = {{"overwrite", "replace an existing --out file"}},
+    .values = {{"checkpoint", "FILE", "bench serve: drive the live simulation with this policy"}}};
 
 void print_rows(const std::vector<BenchRow>& rows) {
   std::printf("  %-25s %5s %7s %16s %16s %16s %8s\n", "figure", "N", "threads", "median", "min",
@@ -59,6 +63,26 @@ std::vector<std::string> algorithms_to_bench(const Registry& registry, const std
   return names;
 }
 
+// The serve suite: the live simulation driven by --policy or --checkpoint, under load.
+std::vector<BenchRow> bench_serve_suite(const Registry& registry, const ParsedCommandLine& parsed,
+                                        const EnvConfig& env, const BenchSettings& settings) {
+  const auto scenario = Scenario::load(env);
+  const ServePolicy policy =
+      serve_policy(registry, parsed.config, env, scenario, parsed.value("checkpoint").value_or(""));
+  ServeBenchOptions options;
+  options.repeats = settings.repeats;
+  options.connections = settings.serve_connections;
+  options.requests = settings.serve_requests;
+  options.settings = serve_settings_from(parsed.config);
+  std::printf(
+      "bench serve: %d requests from %d connections (1 in 10 a POST /api/requests, the rest GET "
+      "/api/state) while the live simulation runs %s at %g steps/s, N = %d UAVs; median of %d "
+      "runs (threads = connections; ratio: achieved steps/s to the asked pace)\n",
+      options.requests, options.connections, policy.name.c_str(), options.settings.steps_per_second,
+      env.fleet_size, options.repeats);
+  return bench_serve(env, scenario, policy.make, options);
+}
+
 }  // namespace
 
 int run_bench(const Args& args) {
@@ -68,16 +92,21 @@ int run_bench(const Args& args) {
   const Registry& registry = registry_for(rest);
   config::Schema schema = run_schema(registry);
   declare_bench_keys(schema);
+  declare_serve_keys(schema);
   const ParsedCommandLine parsed = parse_command_line(schema, "bench", rest, kBenchOptions);
   if (parsed.help || suite.empty()) {
-    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env, nn, train\n\n",
+    std::fputs("usage: uavmarl bench SUITE [OPTIONS]   suites: env, nn, train, serve\n\n",
                parsed.help ? stdout : stderr);
-    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env, nn, train");
-    std::fputs(help_text(schema, "bench", {"bench", "run"}, kBenchOptions).c_str(), stdout);
+    if (!parsed.help) throw UsageError("bench: name a suite; suites are: env, nn, train, serve");
+    std::fputs(help_text(schema, "bench", {"bench", "run", "serve"}, kBenchOptions).c_str(),
+               stdout);
     return kExitOk;
   }
-  if (suite != "env" && suite != "nn" && suite != "train") {
-    throw UsageError("bench: unknown suite '" + suite + "'; suites are: env, nn, train");
+  if (suite != "env" && suite != "nn" && suite != "train" && suite != "serve") {
+    throw UsageError("bench: unknown suite '" + suite + "'; suites are: env, nn, train, serve");
+  }
+  if (parsed.value("checkpoint") && suite != "serve") {
+    throw UsageError("bench: --checkpoint is for the serve suite only");
   }
 
   const EnvConfig env = env_config_from(parsed.config);
@@ -102,6 +131,8 @@ int run_bench(const Args& args) {
         "median of %d runs (ratio: speed-up over 1 thread)\n",
         options.envs, options.repeats);
     rows = bench_env(env, options);
+  } else if (suite == "serve") {
+    rows = bench_serve_suite(registry, parsed, env, settings);
   } else if (suite == "train") {
     TrainBenchOptions options;
     options.algorithms = algorithms_to_bench(registry, settings.algorithms);

@@ -15,6 +15,7 @@ int run_sweep(const Args& args);
 int run_list(const Args& args);
 int run_scenario(const Args& args);
 int run_bench(const Args& args);
+int run_serve(const Args& args);
 
 // The entry point behind main(): dispatch, help, and the error-to-exit-code mapping.
 int main_entry(int argc, char** argv);

@@ -25,6 +25,8 @@ constexpr Command kCommands[] = {
     {"bench", run_bench, "measure simulator, network and training speed (bench env, nn, train)"},
     {"list", run_list, "list the registered policies, algorithms and plug-ins"},
     {"scenario", run_scenario, "draw the grid and the facility table; check a scenario file"},
+    {"serve", run_serve,
+     "the live operations page and JSON API, or the replay of recorded episodes"},
 };
 
 void print_usage(std::FILE* stream) {

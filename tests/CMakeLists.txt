@@ -23,3 +23,10 @@ foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)
     OUTPUT_NAME ${fixture} PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
   add_dependencies(uavmarl_tests test_plugin_${fixture})
 endforeach()
+
+# The operations page of `uavmarl serve` in Debian's headless chromium; skipped (77) only
+# where chromium is absent. Screenshots go to <build>/serve_screenshots.
+add_test(NAME serve_browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/core/serve/browser_test.py
+          $<TARGET_FILE:uavmarl> ${CMAKE_BINARY_DIR}/serve_screenshots)
+set_tests_properties(serve_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

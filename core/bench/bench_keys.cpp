@@ -19,6 +19,12 @@ void declare_bench_keys(config::Schema& schema) {
   schema.add(config::string_key("bench.algorithms", "",
                                 "Comma-separated algorithms to measure (bench train); empty: "
                                 "every registered one"));
+  schema.add(config::integer_key("bench.serve_connections", 16, "connections",
+                                 "Concurrent client connections (bench serve)")
+                 .in_range(1, 256));
+  schema.add(config::integer_key("bench.serve_requests", 20000, "requests",
+                                 "Requests per measurement, over all connections (bench serve)")
+                 .at_least(1));
 }
 
 BenchSettings bench_settings_from(const config::Config& config) {
@@ -28,6 +34,8 @@ BenchSettings bench_settings_from(const config::Config& config) {
   s.envs = config.get_int("bench.envs");
   s.train_seconds = config.get_real("bench.train_seconds");
   s.algorithms = config.get_string("bench.algorithms");
+  s.serve_connections = config.get_int("bench.serve_connections");
+  s.serve_requests = config.get_int("bench.serve_requests");
   return s;
 }
 

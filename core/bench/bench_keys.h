@@ -16,6 +16,8 @@ struct BenchSettings {
   int envs = 64;
   double train_seconds = 2.0;
   std::string algorithms;  // comma-separated; empty: all
+  int serve_connections = 16;
+  int serve_requests = 20000;
 };
 
 BenchSettings bench_settings_from(const config::Config& config);

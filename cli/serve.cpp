@@ -1,0 +1,79 @@
+// `uavmarl serve`: the operations page and its JSON API over one live simulation driven
+// by a policy (--policy NAME or --checkpoint FILE), or the replay of an evaluation's
+// recorded episodes (--replay FILE.h5). Runs until SIGINT or SIGTERM (exit 130).
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "cli/registry_setup.h"
+#include "core/config/run_keys.h"
+#include "core/env/env_keys.h"
+#include "core/error.h"
+#include "core/exec/interrupt.h"
+#include "core/serve/live_session.h"
+#include "core/serve/replay_session.h"
+#include "core/serve/serve_keys.h"
+#include "core/serve/serve_policy.h"
+#include "core/serve/serve_runner.h"
+
+namespace uavmarl::cli {
+namespace {
+
+const CommandOptions kServeOptions{
+    .switches = {},
+    .values = {
+        {"checkpoint", "FILE", "drive the live simulation with the policy trained into FILE"},
+        {"replay", "FILE", "replay the episodes recorded in FILE (uavmarl eval --record K)"},
+        {"token", "TOKEN", "require 'Authorization: Bearer TOKEN' on every POST"}}};
+
+}  // namespace
+
+int run_serve(const Args& args) {
+  Registry& registry = registry_for(args);
+  config::Schema schema = run_schema(registry);
+  declare_serve_keys(schema);
+  const ParsedCommandLine parsed = parse_command_line(schema, "serve", args, kServeOptions);
+  if (parsed.help) {
+    std::fputs(help_text(schema, "serve", {}, kServeOptions).c_str(), stdout);
+    return kExitOk;
+  }
+  const ServeSettings settings = serve_settings_from(parsed.config);
+  const std::string replay = parsed.value("replay").value_or("");
+  const std::string checkpoint = parsed.value("checkpoint").value_or("");
+  if (!replay.empty() && (!checkpoint.empty() || !parsed.config.is_default("eval.policy"))) {
+    throw UsageError("--replay plays recorded actions: it takes no --checkpoint or --policy");
+  }
+  std::unique_ptr<ServeSession> session;
+  std::string what;
+  if (!replay.empty()) {
+    auto replaying = std::make_unique<ReplaySession>(replay, schema, settings);
+    what = "replay of " + std::to_string(replaying->episodes().size()) + " episodes of " + replay;
+    session = std::move(replaying);
+  } else {
+    const EnvConfig env = env_config_from(parsed.config);
+    const auto scenario = Scenario::load(env);
+    const ServePolicy policy = serve_policy(registry, parsed.config, env, scenario, checkpoint);
+    session = std::make_unique<LiveSession>(env, scenario, policy.make, settings,
+                                            config::eval_settings_from(parsed.config).stochastic);
+    what = "live simulation, " + policy.name + ", N = " + std::to_string(env.fleet_size) +
+           " UAVs, " + scenario->origin();
+  }
+  InterruptWatch interrupt;
+  ServeRun run;
+  run.session = session.get();
+  run.settings = settings;
+  run.token = parsed.value("token").value_or("");
+  run.stop = interrupt.flag();
+  run.on_listening = [&](const std::string& address, int port) {
+    const bool v6 = address.find(':') != std::string::npos;
+    std::printf("serving %s at http://%s%s%s:%d/\n", what.c_str(), v6 ? "[" : "", address.c_str(),
+                v6 ? "]" : "", port);
+    std::fflush(stdout);
+  };
+  const std::uint64_t ticks = run_serve(run);
+  std::fprintf(stderr, "uavmarl: interrupted after %llu clock ticks; stopped serving\n",
+               static_cast<unsigned long long>(ticks));
+  return kExitInterrupted;
+}
+
+}  // namespace uavmarl::cli

@@ -1,0 +1,94 @@
+// `uavmarl serve` as a user runs it: the bound address on one line of stdout, the API
+// answering, SIGINT and SIGTERM ending it with exit code 130; bad options exit 2.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "core/serve/http_client.h"
+#include "tests/support/background_run.h"
+#include "tests/support/run_command.h"
+
+namespace uavmarl {
+namespace {
+
+using test::BackgroundRun;
+using test::run_uavmarl;
+using test::ScratchDir;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The port of the "serving ... at http://127.0.0.1:PORT/" line, or 0 before it appears.
+int bound_port(const std::string& log) {
+  std::smatch m;
+  static const std::regex line(R"(serving .* at http://127\.0\.0\.1:([0-9]+)/)");
+  return std::regex_search(log, m, line) ? std::stoi(m[1]) : 0;
+}
+
+class ServeCommandSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(ServeCommandSignal, ServesUntilSignalledThenExits130) {
+  ScratchDir dir;
+  BackgroundRun run("serve --policy greedy --fleet 5 --port 0 --serve.steps_per_second 20",
+                    dir.path());
+  int port = 0;
+  ASSERT_TRUE(
+      run.wait_until([&] { return (port = bound_port(read_text(dir.file("background.log")))) > 0; },
+                     std::chrono::seconds(30)))
+      << read_text(dir.file("background.log"));
+  HttpClient client("127.0.0.1", port);
+  const auto state = nlohmann::json::parse(client.get("/api/state").body);
+  EXPECT_EQ(state["uavs"].size(), 5u);
+  EXPECT_EQ(run.signal_and_wait(GetParam()), 130);
+  EXPECT_NE(read_text(dir.file("background.log")).find("stopped serving"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Serve, ServeCommandSignal, ::testing::Values(SIGINT, SIGTERM),
+                         [](const auto& info) {
+                           return info.param == SIGINT ? "Sigint" : "Sigterm";
+                         });
+
+TEST(ServeCommand, BadOptionsExit2NamingThem) {
+  const auto address = run_uavmarl("serve --serve.address localhost-ish --port 0 2>&1");
+  EXPECT_EQ(address.exit_code, 2);
+  EXPECT_NE(address.output.find("serve.address: 'localhost-ish' is not an IPv4 or IPv6 address"),
+            std::string::npos)
+      << address.output;
+  const auto port = run_uavmarl("serve --port 70000 2>&1");
+  EXPECT_EQ(port.exit_code, 2);
+  EXPECT_NE(port.output.find("serve.port"), std::string::npos) << port.output;
+  const auto policy = run_uavmarl("serve --policy clever --port 0 2>&1");
+  EXPECT_EQ(policy.exit_code, 2);
+  EXPECT_NE(policy.output.find("clever"), std::string::npos) << policy.output;
+  const auto checkpoint = run_uavmarl("serve --checkpoint none.h5 --port 0 2>&1");
+  EXPECT_EQ(checkpoint.exit_code, 2);
+  EXPECT_NE(checkpoint.output.find("--checkpoint: 'none.h5' is not a file"), std::string::npos);
+  const auto both = run_uavmarl("serve --replay x.h5 --policy random --port 0 2>&1");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.output.find("--replay plays recorded actions"), std::string::npos);
+}
+
+TEST(ServeCommand, APortInUseExits2) {
+  ScratchDir dir;
+  BackgroundRun first("serve --port 0", dir.path());
+  int port = 0;
+  ASSERT_TRUE(first.wait_until(
+      [&] { return (port = bound_port(read_text(dir.file("background.log")))) > 0; },
+      std::chrono::seconds(30)));
+  const auto second = run_uavmarl("serve --port " + std::to_string(port) + " 2>&1");
+  EXPECT_EQ(second.exit_code, 2);
+  EXPECT_NE(second.output.find("cannot listen there"), std::string::npos) << second.output;
+  EXPECT_EQ(first.signal_and_wait(SIGINT), 130);
+}
+
+}  // namespace
+}  // namespace uavmarl
