@@ -73,13 +73,15 @@ std::vector<BenchRow> bench_serve_suite(const Registry& registry, const ParsedCo
   options.repeats = settings.repeats;
   options.connections = settings.serve_connections;
   options.requests = settings.serve_requests;
+  options.min_seconds = settings.serve_seconds;
   options.settings = serve_settings_from(parsed.config);
   std::printf(
-      "bench serve: %d requests from %d connections (1 in 10 a POST /api/requests, the rest GET "
-      "/api/state) while the live simulation runs %s at %g steps/s, N = %d UAVs; median of %d "
-      "runs (threads = connections; ratio: achieved steps/s to the asked pace)\n",
-      options.requests, options.connections, policy.name.c_str(), options.settings.steps_per_second,
-      env.fleet_size, options.repeats);
+      "bench serve: rounds of %d requests from %d connections (1 in 10 a POST /api/requests, "
+      "the rest GET /api/state) for at least %g s, while the live simulation runs %s at %g "
+      "steps/s, N = %d UAVs; median of %d runs (threads = connections; ratio: achieved "
+      "steps/s to the asked pace)\n",
+      options.requests, options.connections, options.min_seconds, policy.name.c_str(),
+      options.settings.steps_per_second, env.fleet_size, options.repeats);
   return bench_serve(env, scenario, policy.make, options);
 }
 

@@ -23,8 +23,11 @@ void declare_bench_keys(config::Schema& schema) {
                                  "Concurrent client connections (bench serve)")
                  .in_range(1, 256));
   schema.add(config::integer_key("bench.serve_requests", 20000, "requests",
-                                 "Requests per measurement, over all connections (bench serve)")
+                                 "Requests per round, over all connections (bench serve)")
                  .at_least(1));
+  schema.add(config::real_key("bench.serve_seconds", 5.0, "s",
+                              "Rounds repeat until a measurement lasts this long (bench serve)")
+                 .at_least(0.0));
 }
 
 BenchSettings bench_settings_from(const config::Config& config) {
@@ -36,6 +39,7 @@ BenchSettings bench_settings_from(const config::Config& config) {
   s.algorithms = config.get_string("bench.algorithms");
   s.serve_connections = config.get_int("bench.serve_connections");
   s.serve_requests = config.get_int("bench.serve_requests");
+  s.serve_seconds = config.get_real("bench.serve_seconds");
   return s;
 }
 

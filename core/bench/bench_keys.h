@@ -18,6 +18,7 @@ struct BenchSettings {
   std::string algorithms;  // comma-separated; empty: all
   int serve_connections = 16;
   int serve_requests = 20000;
+  double serve_seconds = 5.0;
 };
 
 BenchSettings bench_settings_from(const config::Config& config);

@@ -49,9 +49,19 @@ Sample measure_once(const EnvConfig& env, const std::shared_ptr<const Scenario>&
   HttpClient probe("127.0.0.1", port);
   const std::uint64_t steps_before = steps_played(probe);
   const auto start = std::chrono::steady_clock::now();
-  const LoadResult result = run_load(load);
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Rounds of the load until the window is long enough to count the clock's steps.
+  LoadResult result;
+  double wall_s = 0.0;
+  double load_s = 0.0;
+  do {
+    LoadResult round = run_load(load);
+    result.get_ms.insert(result.get_ms.end(), round.get_ms.begin(), round.get_ms.end());
+    result.post_ms.insert(result.post_ms.end(), round.post_ms.begin(), round.post_ms.end());
+    if (round.errors > 0 && result.errors == 0) result.first_error = round.first_error;
+    result.errors += round.errors;
+    load_s += round.wall_s;
+    wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  } while (wall_s < options.min_seconds && result.errors == 0);
   const std::uint64_t steps_after = steps_played(probe);
   stop = true;
   server.join();
@@ -65,8 +75,7 @@ Sample measure_once(const EnvConfig& env, const std::shared_ptr<const Scenario>&
   s.get_p99 = kUsPerMs * quantile(result.get_ms, 0.99);
   s.post_p50 = kUsPerMs * quantile(result.post_ms, 0.50);
   s.post_p99 = kUsPerMs * quantile(result.post_ms, 0.99);
-  s.requests_per_s =
-      static_cast<double>(result.get_ms.size() + result.post_ms.size()) / result.wall_s;
+  s.requests_per_s = static_cast<double>(result.get_ms.size() + result.post_ms.size()) / load_s;
   s.steps_per_s = static_cast<double>(steps_after - steps_before) / wall_s;
   return s;
 }

@@ -72,7 +72,7 @@ HttpAnswer HttpClient::request(const std::string& method, const std::string& tar
     req.prepare_payload();
   }
   auto& stream = impl_->stream;
-  stream.socket().non_blocking(false);  // the raw readers below switch it on
+  if (stream.socket().non_blocking()) stream.socket().non_blocking(false);  // raw readers set it
   beast::error_code error;
   std::optional<http::response_parser<http::string_body>> parser;
   // The server closes a kept-alive connection that idled past serve.timeout_s; as

@@ -188,6 +188,9 @@ struct HttpServer::Impl {
     acceptor.async_accept([this](beast::error_code error, tcp::socket socket) {
       if (error == asio::error::operation_aborted || !acceptor.is_open()) return;
       if (!error) {
+        // Answers go out whole in one write; Nagle's delay would only hold them back.
+        beast::error_code ignored;
+        socket.set_option(tcp::no_delay(true), ignored);
         std::make_shared<Connection>(std::move(socket), settings, routes, publisher)->start();
       }
       accept();
