@@ -29,6 +29,9 @@ const CommandOptions kServeOptions{
 }  // namespace
 
 int run_serve(const Args& args) {
+  // From the start: a signal while a checkpoint loads or a replay is checked still ends
+  // with 130, once that is done, instead of killing the process.
+  InterruptWatch interrupt;
   Registry& registry = registry_for(args);
   config::Schema schema = run_schema(registry);
   declare_serve_keys(schema);
@@ -58,7 +61,6 @@ int run_serve(const Args& args) {
     what = "live simulation, " + policy.name + ", N = " + std::to_string(env.fleet_size) +
            " UAVs, " + scenario->origin();
   }
-  InterruptWatch interrupt;
   ServeRun run;
   run.session = session.get();
   run.settings = settings;

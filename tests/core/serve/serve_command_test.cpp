@@ -90,5 +90,19 @@ TEST(ServeCommand, APortInUseExits2) {
   EXPECT_EQ(first.signal_and_wait(SIGINT), 130);
 }
 
+TEST(BenchServeCommand, PrintsLatenciesAndTheAchievedPace) {
+  const auto r = run_uavmarl(
+      "bench serve --fleet 4 --repeats 1 --bench.serve_requests 400 --bench.serve_connections 4 "
+      "--bench.serve_seconds 0 --serve.steps_per_second 50 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* figure :
+       {"get_state_p50", "get_state_p99", "post_request_p99", "requests/s", "live_sim_steps"}) {
+    EXPECT_NE(r.output.find(figure), std::string::npos) << r.output;
+  }
+  const auto misplaced = run_uavmarl("bench env --checkpoint x.h5 2>&1");
+  EXPECT_EQ(misplaced.exit_code, 2);
+  EXPECT_NE(misplaced.output.find("--checkpoint is for the serve suite only"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace uavmarl
