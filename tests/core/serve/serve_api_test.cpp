@@ -261,6 +261,16 @@ TEST_F(ServeApi, ASlowClientIsDisconnected) {
   EXPECT_EQ(client_.get("/api/state").status, 200);
 }
 
+TEST_F(ServeApi, ASilentOrHalfSentClientIsDisconnected) {
+  HttpClient silent("127.0.0.1", server_.port());  // connects and sends nothing
+  HttpClient half_body("127.0.0.1", server_.port());
+  half_body.send_raw(
+      "POST /api/requests HTTP/1.1\r\nHost: t\r\nContent-Length: 100\r\n\r\n{\"clinic\"");
+  EXPECT_EQ(silent.read_until_closed(std::chrono::milliseconds(5000)), "<closed>");
+  EXPECT_EQ(half_body.read_until_closed(std::chrono::milliseconds(5000)), "<closed>");
+  EXPECT_EQ(get_state(client_)["tasks"].size(), 0u);  // the half request changed nothing
+}
+
 TEST_F(ServeApi, MalformedHttpIsRefused) {
   HttpClient broken("127.0.0.1", server_.port());
   broken.send_raw("THIS IS NOT HTTP\r\n\r\n");
