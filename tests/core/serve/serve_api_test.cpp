@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <thread>
 
@@ -129,6 +130,9 @@ struct Refusal {
   int status;
   const char* says;  // a piece of the error message
 };
+
+// ctest lists a case by its name, not by its bytes.
+void PrintTo(const Refusal& r, std::ostream* os) { *os << r.name; }
 
 std::vector<Refusal> refusals() {
   return {
