@@ -26,6 +26,19 @@ const CommandOptions kServeOptions{
         {"replay", "FILE", "replay the episodes recorded in FILE (uavmarl eval --record K)"},
         {"token", "TOKEN", "require 'Authorization: Bearer TOKEN' on every POST"}}};
 
+// A replay plays the file's own configuration: an environment key given anyway would be
+// silently ignored, so it is refused instead.
+void refuse_env_keys_for_replay(const config::Config& config) {
+  config::Schema env_keys;
+  declare_env_keys(env_keys);
+  for (const std::string& key : env_keys.key_names()) {
+    if (!config.is_default(key)) {
+      throw UsageError("--replay uses the configuration stored in its file; " + key +
+                       " was given (" + config.origin(key) + ")");
+    }
+  }
+}
+
 }  // namespace
 
 int run_serve(const Args& args) {
@@ -49,6 +62,7 @@ int run_serve(const Args& args) {
   std::unique_ptr<ServeSession> session;
   std::string what;
   if (!replay.empty()) {
+    refuse_env_keys_for_replay(parsed.config);
     auto replaying = std::make_unique<ReplaySession>(replay, schema, settings);
     what = "replay of " + std::to_string(replaying->episodes().size()) + " episodes of " + replay;
     session = std::move(replaying);

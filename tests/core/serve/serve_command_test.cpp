@@ -75,6 +75,10 @@ TEST(ServeCommand, BadOptionsExit2NamingThem) {
   const auto both = run_uavmarl("serve --replay x.h5 --policy random --port 0 2>&1");
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.output.find("--replay plays recorded actions"), std::string::npos);
+  const auto fleet = run_uavmarl("serve --replay x.h5 --fleet 5 --port 0 2>&1");
+  EXPECT_EQ(fleet.exit_code, 2);
+  EXPECT_NE(fleet.output.find("fleet.size was given (command line)"), std::string::npos)
+      << fleet.output;
 }
 
 TEST(ServeCommand, APortInUseExits2) {
