@@ -22,9 +22,13 @@ constexpr Command kCommands[] = {
     {"eval", run_eval, "evaluate a policy or a checkpoint for E episodes; results to HDF5"},
     {"sweep", run_sweep,
      "run the product of axes (algorithms x fleets x arrival rates x seeds x keys) as cells"},
-    {"bench", run_bench, "measure simulator, network and training speed (bench env, nn, train)"},
+    {"bench", run_bench,
+     "measure simulator, network, training, import and server speed (bench env, nn, train, "
+     "osm, serve)"},
     {"list", run_list, "list the registered policies, algorithms and plug-ins"},
     {"scenario", run_scenario, "draw the grid and the facility table; check a scenario file"},
+    {"serve", run_serve,
+     "the live operations page and JSON API, or the replay of recorded episodes"},
 };
 
 void print_usage(std::FILE* stream) {

@@ -56,3 +56,9 @@ foreach(test_file ${UAVMARL_PYTHON_TESTS})
     set_tests_properties(python.${test_module} PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endforeach()
+# The operations page of `uavmarl serve` in Debian's headless chromium; skipped (77) only
+# where chromium is absent. Screenshots go to <build>/serve_screenshots.
+add_test(NAME serve_browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/core/serve/browser_test.py
+          $<TARGET_FILE:uavmarl> ${CMAKE_BINARY_DIR}/serve_screenshots)
+set_tests_properties(serve_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -22,6 +22,15 @@ void declare_bench_keys(config::Schema& schema) {
   schema.add(config::string_key("bench.algorithms", "",
                                 "Comma-separated algorithms to measure (bench train); empty: "
                                 "every registered one"));
+  schema.add(config::integer_key("bench.serve_connections", 16, "connections",
+                                 "Concurrent client connections (bench serve)")
+                 .in_range(1, 256));
+  schema.add(config::integer_key("bench.serve_requests", 20000, "requests",
+                                 "Requests per round, over all connections (bench serve)")
+                 .at_least(1));
+  schema.add(config::real_key("bench.serve_seconds", 5.0, "s",
+                              "Rounds repeat until a measurement lasts this long (bench serve)")
+                 .at_least(0.0));
 }
 
 BenchSettings bench_settings_from(const config::Config& config) {
@@ -32,6 +41,9 @@ BenchSettings bench_settings_from(const config::Config& config) {
   s.train_seconds = config.get_real("bench.train_seconds");
   s.algorithms = config.get_string("bench.algorithms");
   s.osm_nodes = config.get_count("bench.osm_nodes");
+  s.serve_connections = config.get_int("bench.serve_connections");
+  s.serve_requests = config.get_int("bench.serve_requests");
+  s.serve_seconds = config.get_real("bench.serve_seconds");
   return s;
 }
 
