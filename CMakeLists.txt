@@ -120,10 +120,12 @@ target_include_directories(uavmarl_core SYSTEM PRIVATE ${OSMIUM_INCLUDE_DIR} ${P
 target_link_libraries(uavmarl_core PRIVATE EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 ${LZ4_LIBRARY})
 target_compile_definitions(uavmarl_core PRIVATE OSMIUM_WITH_LZ4)
 
-# algorithms: learning algorithms built into the executable.
+# algorithms: the built-in learning algorithms, registered by the executable.
 file(GLOB_RECURSE UAVMARL_ALGO_SOURCES CONFIGURE_DEPENDS algorithms/*.cpp)
 if(UAVMARL_ALGO_SOURCES)
-  add_library(uavmarl_algorithms STATIC ${UAVMARL_ALGO_SOURCES})
+  # Shared, like core, so that a plug-in algorithm reuses algorithms/common and the
+  # built-in learners (tests/plugins/fixtures/reused_ppo.cc) instead of copying them.
+  add_library(uavmarl_algorithms SHARED ${UAVMARL_ALGO_SOURCES})
   target_link_libraries(uavmarl_algorithms PUBLIC uavmarl_core)
 else()
   add_library(uavmarl_algorithms INTERFACE)
@@ -144,7 +146,7 @@ target_link_libraries(uavmarl PRIVATE uavmarl_cli)
 set_target_properties(uavmarl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(uavmarl uavmarl_default_plugins)
 
-install(TARGETS uavmarl uavmarl_core RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
+install(TARGETS uavmarl uavmarl_core uavmarl_algorithms RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
 
 if(UAVMARL_TESTS)
   enable_testing()

@@ -27,6 +27,13 @@ foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)
     OUTPUT_NAME ${fixture} PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
   add_dependencies(uavmarl_tests test_plugin_${fixture})
 endforeach()
+# A plug-in algorithm that reuses the shared algorithm library.
+add_library(test_plugin_reused_ppo MODULE plugins/fixtures/reused_ppo.cc)
+target_link_libraries(test_plugin_reused_ppo PRIVATE uavmarl_algorithms)
+set_target_properties(test_plugin_reused_ppo PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins
+  OUTPUT_NAME reused_ppo PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+add_dependencies(uavmarl_tests test_plugin_reused_ppo)
 
 # The job-array script under a real one-node Slurm (tests/slurm/slurm_sweep_test.py): needs
 # root and Debian's slurm-wlm and munge, else it reports SKIP (exit 77). Its two array tasks

@@ -32,6 +32,29 @@ TEST(PluginLoading, AGoodPluginRegistersAPolicyThatEvalCanRun) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
+TEST(PluginLoading, APluginAlgorithmReusesTheSharedAlgorithmLibrary) {
+  ScratchDir dir;
+  const std::string plugin = " --plugin " + fixture("reused_ppo");
+  const auto listed = run_uavmarl("list" + plugin);
+  ASSERT_EQ(listed.exit_code, 0) << listed.output;
+  EXPECT_NE(listed.output.find("ppo-plugin"), std::string::npos) << listed.output;
+  const std::string world = std::string(" --config ") + UAVMARL_SOURCE_DIR +
+                            "/tests/algorithms/data/tiny.ini --scenario " + UAVMARL_SOURCE_DIR +
+                            "/tests/algorithms/data/tiny_scenario.csv";
+  const auto trained = run_uavmarl("train" + plugin + world +
+                                       " --algo ppo-plugin --ppo_plugin.train_batch_size 200 "
+                                       "--ppo_plugin.minibatch_size 50 --ppo_plugin.hidden 16 "
+                                       "--train.env_steps 400 --episodes 2 --quiet --out p.h5",
+                                   dir.path());
+  EXPECT_EQ(trained.exit_code, 0) << trained.output;
+  // Its keys live in its own section: tuning ppo does not reach it.
+  const auto wrong = run_uavmarl(
+      "train" + plugin + world + " --algo ppo-plugin --ppo_plugin.lr -1 --quiet --out q.h5",
+      dir.path());
+  EXPECT_EQ(wrong.exit_code, 2) << wrong.output;
+  EXPECT_NE(wrong.output.find("ppo_plugin.lr"), std::string::npos) << wrong.output;
+}
+
 TEST(PluginLoading, BrokenPluginsAreRefusedByName) {
   ScratchDir dir;
   dir.write("not_a_library.so", "plain text");
