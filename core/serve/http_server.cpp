@@ -96,19 +96,30 @@ class Connection : public EventSink, public std::enable_shared_from_this<Connect
     request.body = message.body();
     if (auto it = message.find(http::field::authorization); it != message.end())
       request.authorization = std::string(it->value());
-    HttpResponse response = routes_.handle(request);
-    if (response.event_stream) {
+    HttpResponse response = answer_for(request);
+    const bool head = request.method == "HEAD";
+    if (response.event_stream && !head) {
       start_event_stream();
       return;
     }
-    if (request.method == "HEAD") response.body.reset();
-    answer(std::move(response), message.keep_alive());
+    answer(std::move(response), message.keep_alive(), head);
   }
 
-  void answer(HttpResponse response, bool keep_alive) {
+  // One request's answer; a failure inside is that request's 500, never the server's end.
+  HttpResponse answer_for(const HttpRequest& request) {
+    try {
+      return routes_.handle(request);
+    } catch (const std::exception& error) {
+      return error_response(500, std::string("internal error: ") + error.what());
+    }
+  }
+
+  // HEAD: the headers GET would send (its Content-Length included), without the body.
+  void answer(HttpResponse response, bool keep_alive, bool head = false) {
     static const auto kEmpty = std::make_shared<const std::string>();
-    body_ = response.body ? response.body : kEmpty;
-    header_ = response_header(response, body_->size(), keep_alive);
+    const auto full = response.body ? response.body : kEmpty;
+    header_ = response_header(response, full->size(), keep_alive);
+    body_ = head ? kEmpty : full;
     stream_.expires_after(timeout_);
     const std::array<asio::const_buffer, 2> buffers{asio::buffer(header_), asio::buffer(*body_)};
     asio::async_write(stream_, buffers,
@@ -150,7 +161,7 @@ class Connection : public EventSink, public std::enable_shared_from_this<Connect
     if (closed_ || queue_.empty()) return;
     asio::async_write(stream_, asio::buffer(*queue_.front()),
                       [self = shared_from_this()](beast::error_code e, size_t) {
-                        if (e) return self->close();
+                        if (e || self->closed_) return self->close();  // close() cleared it
                         self->queue_.pop_front();
                         self->write_event();
                       });
@@ -182,22 +193,28 @@ class Connection : public EventSink, public std::enable_shared_from_this<Connect
 
 struct HttpServer::Impl {
   Impl(asio::io_context& io, const ServeSettings& s, Routes& r, StatePublisher& p)
-      : acceptor(io), settings(s), routes(r), publisher(p) {}
+      : acceptor(io), retry(io), settings(s), routes(r), publisher(p) {}
 
   void accept() {
     acceptor.async_accept([this](beast::error_code error, tcp::socket socket) {
       if (error == asio::error::operation_aborted || !acceptor.is_open()) return;
-      if (!error) {
-        // Answers go out whole in one write; Nagle's delay would only hold them back.
-        beast::error_code ignored;
-        socket.set_option(tcp::no_delay(true), ignored);
-        std::make_shared<Connection>(std::move(socket), settings, routes, publisher)->start();
+      if (error) {  // out of descriptors, say: try again shortly rather than spin
+        retry.expires_after(std::chrono::milliseconds(100));
+        retry.async_wait([this](beast::error_code e) {
+          if (!e) accept();
+        });
+        return;
       }
+      // Answers go out whole in one write; Nagle's delay would only hold them back.
+      beast::error_code ignored;
+      socket.set_option(tcp::no_delay(true), ignored);
+      std::make_shared<Connection>(std::move(socket), settings, routes, publisher)->start();
       accept();
     });
   }
 
   tcp::acceptor acceptor;
+  asio::steady_timer retry;  // the next accept after a failed one
   ServeSettings settings;
   Routes& routes;
   StatePublisher& publisher;

@@ -1,5 +1,7 @@
 #include "core/serve/replay_session.h"
 
+#include <charconv>
+
 #include <algorithm>
 #include <filesystem>
 
@@ -45,19 +47,27 @@ RecordedEpisode read_episode(const h5::File& file, const std::string& name, int 
                              const std::vector<int64_t>& indices,
                              const std::vector<std::string>& seeds, const std::string& path) {
   RecordedEpisode e;
-  e.episode = std::stoi(name);
+  const auto parse = [&](const std::string& text, auto& out, const char* what) {
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), out);
+    if (error != std::errc() || end != text.data() + text.size()) {
+      throw UsageError("--replay: '" + path + "': " + what + " '" + text +
+                       "' is not a number; the file is damaged");
+    }
+  };
+  parse(name, e.episode, "recorded episode");
   const auto row = std::find(indices.begin(), indices.end(), e.episode);
   if (row == indices.end()) {
     throw UsageError("--replay: '" + path + "': recorded episode " + name +
                      " has no row in /eval/episodes");
   }
-  e.seed = std::stoull(seeds[static_cast<size_t>(row - indices.begin())]);
+  parse(seeds[static_cast<size_t>(row - indices.begin())], e.seed, "episode seed");
   const h5::Group group = h5::open_group(file, "eval/trajectories/" + name);
   auto actions = h5::read_array<int8_t>(group, "actions");
   auto positions = h5::read_array<int16_t>(group, "positions");
   auto final_positions = h5::read_array<int16_t>(group, "final_state/positions");
   if (actions.dims.size() != 2 || static_cast<int>(actions.dims[1]) != fleet ||
       positions.dims.size() != 3 || positions.dims[0] != actions.dims[0] ||
+      static_cast<int>(positions.dims[1]) != fleet || positions.dims[2] != 2 ||
       final_positions.data.size() != static_cast<size_t>(fleet) * 2) {
     throw UsageError("--replay: '" + path + "': episode " + name + " is not shaped for " +
                      std::to_string(fleet) + " UAVs (actions, positions, final_state/positions)");
@@ -102,7 +112,14 @@ ReplaySession::ReplaySession(const std::string& path, const config::Schema& sche
   }
   std::sort(episodes_.begin(), episodes_.end(),
             [](const auto& a, const auto& b) { return a.episode < b.episode; });
-  for (const RecordedEpisode& episode : episodes_) verify(episode);
+  for (const RecordedEpisode& episode : episodes_) {
+    try {
+      verify(episode);
+    } catch (const std::logic_error& error) {  // an action the simulator refuses, say
+      throw UsageError("--replay: '" + path + "': episode " + std::to_string(episode.episode) +
+                       " cannot be replayed (" + error.what() + "); the file is damaged");
+    }
+  }
   seek(0);
 }
 

@@ -39,8 +39,11 @@ HttpResponse page_file(std::string_view path) {
   return {200, "text/html; charset=utf-8", html, "", false};
 }
 
+// Text a client sent (a path, a name) may be invalid UTF-8: it is replaced, never thrown on.
 HttpResponse json_response(const ApiReply& reply) {
-  return {reply.status, "application/json", std::make_shared<const std::string>(reply.body.dump()),
+  return {reply.status, "application/json",
+          std::make_shared<const std::string>(
+              reply.body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)),
           "", false};
 }
 

@@ -3,20 +3,28 @@
 #include "core/serve/state_json.h"
 
 namespace uavmarl {
+namespace {
+
+// A replay file's or a scenario's names may hold invalid UTF-8: replaced, never thrown on.
+std::string json_text(const nlohmann::json& value) {
+  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace
 
 StatePublisher::StatePublisher(ServeSession& session) : session_(session) {
   session_.take_discontinuity();
   state_ = session_.state();
-  state_text_ = std::make_shared<const std::string>(state_.dump());
+  state_text_ = std::make_shared<const std::string>(json_text(state_));
 }
 
 void StatePublisher::refresh() {
   const bool whole = session_.take_discontinuity();
   nlohmann::json next = session_.state();
-  auto text = std::make_shared<const std::string>(next.dump());
+  auto text = std::make_shared<const std::string>(json_text(next));
   if (hub_.size() > 0) {
     hub_.broadcast(whole ? frame_event("state", *text)
-                         : frame_event("step", state_delta(state_, next).dump()));
+                         : frame_event("step", json_text(state_delta(state_, next))));
   }
   state_ = std::move(next);
   state_text_ = std::move(text);

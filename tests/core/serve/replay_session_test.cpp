@@ -174,5 +174,36 @@ TEST(ReplayCommand, RefusesRecordingsThatDoNotMatchTheReSimulation) {
       << r.output;
 }
 
+// A damaged file, each way the reader must refuse rather than read out of bounds or fail
+// inside: positions of another fleet, an episode group that is not a number, an action
+// the simulator has no meaning for. Each exits 2 naming the file.
+TEST(ReplayCommand, RefusesDamagedRecordingsWithExitTwo) {
+  const struct {
+    const char* name;
+    const char* python;  // run on the copy's h5py File f
+    const char* expected;
+  } cases[] = {
+      {"shape",
+       "p = f['eval/trajectories/1/positions'][:, :1, :]; "
+       "del f['eval/trajectories/1/positions']; f['eval/trajectories/1/positions'] = p",
+       "is not shaped for"},
+      {"name", "f.move('eval/trajectories/1', 'eval/trajectories/one')", "is not a number"},
+      {"action", "d = f['eval/trajectories/1/actions']; a = d[...]; a[2, 0] = 9; d[...] = a",
+       "cannot be replayed"},
+  };
+  for (const auto& c : cases) {
+    ScratchDir dir;
+    const std::string copy = dir.file("damaged.h5");
+    std::filesystem::copy_file(recorded_file(), copy);
+    const auto py = test::run_shell("/usr/bin/python3 -c \"import h5py; f = h5py.File('" + copy +
+                                    "', 'r+'); " + c.python + "\" 2>&1");
+    ASSERT_EQ(py.exit_code, 0) << c.name << ": " << py.output;
+    const auto r = run_uavmarl("serve --replay damaged.h5 --port 0 2>&1", dir.path());
+    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find("damaged.h5"), std::string::npos) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.name << ": " << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace uavmarl

@@ -282,6 +282,34 @@ TEST_F(ServeApi, MalformedHttpIsRefused) {
   EXPECT_NE(answer.find("400 Bad Request"), std::string::npos) << answer;
 }
 
+TEST_F(ServeApi, APathOfInvalidUtf8IsANotFoundAndTheServerGoesOn) {
+  HttpClient raw("127.0.0.1", server_.port());
+  raw.send_raw("GET /\xff\xfe HTTP/1.1\r\nHost: t\r\nConnection: close\r\n\r\n");
+  const std::string answer = raw.read_until_closed(std::chrono::milliseconds(5000));
+  EXPECT_NE(answer.find("404 Not Found"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("\"error\""), std::string::npos) << answer;
+  EXPECT_EQ(client_.get("/api/state").status, 200);  // still serving
+}
+
+TEST_F(ServeApi, HeadSendsGetsHeadersWithoutTheBodyAndOpensNoStream) {
+  const auto get = client_.get("/api/state");
+  HttpClient head("127.0.0.1", server_.port());
+  head.send_raw("HEAD /api/state HTTP/1.1\r\nHost: t\r\nConnection: close\r\n\r\n");
+  const std::string headers = head.read_until_closed(std::chrono::milliseconds(5000));
+  EXPECT_NE(headers.find("200 OK"), std::string::npos) << headers;
+  EXPECT_NE(headers.find("Content-Length: " + std::to_string(get.body.size()) + "\r\n"),
+            std::string::npos)
+      << headers;
+  EXPECT_TRUE(headers.ends_with("\r\n\r\n") || headers.ends_with("\r\n\r\n<closed>"))
+      << "a body followed the headers:\n"
+      << headers;
+  HttpClient raw("127.0.0.1", server_.port());
+  raw.send_raw("HEAD /api/events HTTP/1.1\r\nHost: t\r\nConnection: close\r\n\r\n");
+  const std::string answer = raw.read_until_closed(std::chrono::milliseconds(5000));
+  EXPECT_NE(answer.find("200 OK"), std::string::npos) << answer;
+  EXPECT_EQ(answer.find("event:"), std::string::npos) << answer;  // headers only, then closed
+}
+
 TEST_F(ServeApi, EventsDeliverTheStateThenOneDeltaPerStep) {
   HttpClient stream("127.0.0.1", server_.port());
   stream.send_raw("GET /api/events HTTP/1.1\r\nHost: test\r\n\r\n");
