@@ -12,6 +12,8 @@
 // and starts its next episode, whose first observation is in observations on return.
 #pragma once
 
+#include "plugins/python/one_caller.h"
+
 #include <tbb/task_arena.h>
 
 #include <atomic>
@@ -81,6 +83,9 @@ class BatchEnv {
   // and evaluation episode index.
   const EpisodeMetrics& finished_metrics(int k) const { return finished_[k]; }
   uint64_t finished_episode(int k) const { return finished_episode_[k]; }
+
+  // Held by every Python call that steps, acts or resets (one_caller.h).
+  InUse in_use;
 
  private:
   void start_episode(int k, uint64_t episode);

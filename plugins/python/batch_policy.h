@@ -10,6 +10,8 @@
 // learned policies can do (heuristics read the environment's state).
 #pragma once
 
+#include "plugins/python/one_caller.h"
+
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -55,6 +57,9 @@ class BatchPolicy {
                         int8_t* actions, bool stochastic);
   // Forgets every row's state: recurrent states, RNGs and which episode it was playing.
   void reset(uint64_t seed);
+
+  // Held by every Python call that steps, acts or resets (one_caller.h).
+  InUse in_use;
 
  private:
   struct Rows {

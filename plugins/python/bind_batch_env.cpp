@@ -197,17 +197,29 @@ void bind_batch_env(py::module_& module) {
              return numpy_view(b, b->episode_seeds().data(), py::dtype::of<uint64_t>(),
                                {b->num_envs()});
            })
-      .def("reset", &BatchEnv::reset, py::arg("seed"))
+      .def(
+          "reset",
+          [](BatchEnv& b, uint64_t seed) {
+            const HoldInUse hold(b.in_use, "this VecEnv");
+            b.reset(seed);
+          },
+          py::arg("seed"))
       .def(
           "reset_env",
           [](BatchEnv& b, int k, uint64_t episode) {
             check_env_index(b, k);
+            if (episode > static_cast<uint64_t>(INT32_MAX)) {
+              throw py::value_error("episode: " + std::to_string(episode) +
+                                    " is beyond the last episode a seed gives (2147483647)");
+            }
+            const HoldInUse hold(b.in_use, "this VecEnv");
             b.reset_env(k, episode);
           },
           py::arg("k"), py::arg("episode"))
       .def(
           "step",
           [](BatchEnv& b, const py::object& actions) {
+            const HoldInUse hold(b.in_use, "this VecEnv");
             load_actions(actions, b);
             py::gil_scoped_release unlocked;
             b.step();

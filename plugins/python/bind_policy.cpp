@@ -49,6 +49,8 @@ py::array_t<int8_t> act_env(BatchPolicy& policy, const std::shared_ptr<BatchEnv>
   py::array_t<int8_t> actions =
       actions_out(out, action_shape(batch->num_envs(), batch->fleet_size(), squeeze));
   int8_t* destination = actions.mutable_data();
+  const HoldInUse hold_policy(policy.in_use, "this Policy");
+  const HoldInUse hold_batch(batch->in_use, "the VecEnv it acts on");
   {
     py::gil_scoped_release unlocked;
     const std::span<const int8_t> chosen = policy.act_env(batch, stochastic);
@@ -70,6 +72,7 @@ py::array_t<int8_t> act(BatchPolicy& policy, const py::object& given, bool deter
   const py::ssize_t size = observations.shape(batched ? 2 : 1);
   py::array_t<int8_t> actions = actions_out(out, action_shape(rows, fleet, !batched));
   int8_t* destination = actions.mutable_data();
+  const HoldInUse hold(policy.in_use, "this Policy");
   {
     py::gil_scoped_release unlocked;
     policy.act_observations(observations.data(), static_cast<int>(rows), static_cast<int>(fleet),

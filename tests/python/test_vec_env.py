@@ -208,5 +208,31 @@ class Determinism(unittest.TestCase):
         self.assertEqual(envs.episode_seeds[0], uavmarl.episode_seed(6, 0))
 
 
+class OneCallerAtATime(unittest.TestCase):
+    def test_a_call_while_another_holds_the_vecenv_is_refused(self):
+        # A second caller arrives while the first is inside step(): here deterministically,
+        # from the actions' own __array__, which step() reads while it holds the VecEnv.
+        envs = uavmarl.VecEnv(2, support.tiny_config(), seed=1)
+        zeros = np.zeros((2, envs.num_agents), dtype=np.int8)
+        refusals = []
+
+        class Reentrant:
+            def __array__(self, dtype=None):
+                for call in (lambda: envs.step(zeros), lambda: envs.reset(3)):
+                    try:
+                        call()
+                    except RuntimeError as error:
+                        refusals.append(str(error))
+                return zeros
+
+        envs.step(Reentrant())
+        self.assertEqual(len(refusals), 2)
+        self.assertIn("in use by another Python thread", refusals[0])
+        reference = uavmarl.VecEnv(2, support.tiny_config(), seed=1)
+        reference.step(zeros)
+        np.testing.assert_array_equal(envs.observations, reference.observations)
+        envs.step(zeros)  # free again once the first call returned
+
+
 if __name__ == "__main__":
     unittest.main()
