@@ -1,50 +1,62 @@
 #include "core/bench/bench_keys.h"
 
+#include "core/config/field_binding.h"
+
 namespace uavmarl {
+namespace {
+
+const config::FieldBindings<BenchSettings>& bench_bindings() {
+  using namespace config;
+  static const FieldBindings<BenchSettings> b = [] {
+    FieldBindings<BenchSettings> b;
+    b.bind(
+        integer_field("repeats", "runs", "Repeated measurements per figure; the median is reported")
+            .at_least(1)
+            .with_alias("repeats"),
+        &BenchSettings::repeats);
+    b.bind(integer_field("env_steps", "steps",
+                         "Steps of every environment per measurement (bench env)")
+               .at_least(1),
+           &BenchSettings::env_steps);
+    b.bind(integer_field("envs", "environments", "Environments stepped together (bench env)")
+               .at_least(1),
+           &BenchSettings::envs);
+    b.bind(real_field("train_seconds", "s", "Training time per measurement (bench train)")
+               .at_least(0.0),
+           &BenchSettings::train_seconds);
+    b.bind(count_field("osm_nodes", "nodes",
+                       "Nodes of the synthetic OpenStreetMap extract (bench osm)")
+               .at_least(1),
+           &BenchSettings::osm_nodes);
+    b.bind(string_field("algorithms",
+                        "Comma-separated algorithms to measure (bench train); empty: every "
+                        "registered one"),
+           &BenchSettings::algorithms);
+    b.bind(integer_field("serve_connections", "connections",
+                         "Concurrent client connections (bench serve)")
+               .in_range(1, 256),
+           &BenchSettings::serve_connections);
+    b.bind(integer_field("serve_requests", "requests",
+                         "Requests per round, over all connections (bench serve)")
+               .at_least(1),
+           &BenchSettings::serve_requests);
+    b.bind(real_field("serve_seconds", "s",
+                      "Rounds repeat until a measurement lasts this long (bench serve)")
+               .at_least(0.0),
+           &BenchSettings::serve_seconds);
+    return b;
+  }();
+  return b;
+}
+
+}  // namespace
 
 void declare_bench_keys(config::Schema& schema) {
-  schema.add(config::integer_key("bench.repeats", 5, "runs",
-                                 "Repeated measurements per figure; the median is reported")
-                 .at_least(1)
-                 .with_alias("repeats"));
-  schema.add(config::integer_key("bench.env_steps", 4000, "steps",
-                                 "Steps of every environment per measurement (bench env)")
-                 .at_least(1));
-  schema.add(config::integer_key("bench.envs", 64, "environments",
-                                 "Environments stepped together (bench env)")
-                 .at_least(1));
-  schema.add(config::real_key("bench.train_seconds", 2.0, "s",
-                              "Training time per measurement (bench train)")
-                 .at_least(0.0));
-  schema.add(config::count_key("bench.osm_nodes", 1'000'000, "nodes",
-                               "Nodes of the synthetic OpenStreetMap extract (bench osm)")
-                 .at_least(1));
-  schema.add(config::string_key("bench.algorithms", "",
-                                "Comma-separated algorithms to measure (bench train); empty: "
-                                "every registered one"));
-  schema.add(config::integer_key("bench.serve_connections", 16, "connections",
-                                 "Concurrent client connections (bench serve)")
-                 .in_range(1, 256));
-  schema.add(config::integer_key("bench.serve_requests", 20000, "requests",
-                                 "Requests per round, over all connections (bench serve)")
-                 .at_least(1));
-  schema.add(config::real_key("bench.serve_seconds", 5.0, "s",
-                              "Rounds repeat until a measurement lasts this long (bench serve)")
-                 .at_least(0.0));
+  bench_bindings().declare(schema, "bench", BenchSettings{});
 }
 
 BenchSettings bench_settings_from(const config::Config& config) {
-  BenchSettings s;
-  s.repeats = config.get_int("bench.repeats");
-  s.env_steps = config.get_int("bench.env_steps");
-  s.envs = config.get_int("bench.envs");
-  s.train_seconds = config.get_real("bench.train_seconds");
-  s.algorithms = config.get_string("bench.algorithms");
-  s.osm_nodes = config.get_count("bench.osm_nodes");
-  s.serve_connections = config.get_int("bench.serve_connections");
-  s.serve_requests = config.get_int("bench.serve_requests");
-  s.serve_seconds = config.get_real("bench.serve_seconds");
-  return s;
+  return bench_bindings().read(config, "bench");
 }
 
 }  // namespace uavmarl

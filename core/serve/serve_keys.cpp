@@ -2,65 +2,86 @@
 
 #include <boost/asio/ip/address.hpp>
 
+#include "core/config/field_binding.h"
 #include "core/error.h"
 
 namespace uavmarl {
 
+namespace {
+
+// A seed: an integer key (>= 0) held as uint64.
+struct SeedCodec {
+  config::Value to_value(const std::uint64_t& seed) const {
+    return static_cast<std::int64_t>(seed);
+  }
+  std::uint64_t from_value(const config::Value& value, const std::string&) const {
+    return static_cast<std::uint64_t>(std::get<std::int64_t>(value));  // the schema: >= 0
+  }
+};
+
+const config::FieldBindings<ServeSettings>& serve_bindings() {
+  using namespace config;
+  static const FieldBindings<ServeSettings> b = [] {
+    FieldBindings<ServeSettings> b;
+    b.bind(string_field("address",
+                        "Address to listen on; anything but loopback must be asked for "
+                        "(0.0.0.0 = every interface)"),
+           &ServeSettings::address);
+    b.bind(integer_field("port", "", "TCP port; 0 = any free port (the bound one is printed)")
+               .in_range(0, 65535)
+               .with_alias("port"),
+           &ServeSettings::port);
+    b.bind(real_field("steps_per_second", "steps/s",
+                      "Simulated steps per wall-clock second of the live simulation")
+               .above(0)
+               .at_most(1000),
+           &ServeSettings::steps_per_second);
+    b.bind(integer_field("seed", "", "Seed of the first live episode; later episodes take the next")
+               .at_least(0),
+           &ServeSettings::seed, SeedCodec{});
+    b.bind(choice_field("arrivals", {"on", "off"},
+                        "Random task arrivals; off: only operators (and clinic restocks) "
+                        "create tasks"),
+           &ServeSettings::arrivals, ChoiceCodec<bool>{{{true, "on"}, {false, "off"}}});
+    b.bind(choice_field("episode_end", {"reset", "pause"},
+                        "When a live episode ends: reset with the next seed, or pause "
+                        "until a reset is asked for"),
+           &ServeSettings::episode_end,
+           ChoiceCodec<EpisodeEnd>{{{EpisodeEnd::kReset, "reset"}, {EpisodeEnd::kPause, "pause"}}});
+    b.bind(bool_field("start_paused", "Start the live simulation (or the replay) paused"),
+           &ServeSettings::start_paused);
+    b.bind(integer_field("max_body_bytes", "bytes",
+                         "Largest request body accepted; larger ones get 413")
+               .in_range(64, 1 << 24),
+           &ServeSettings::max_body_bytes);
+    b.bind(real_field("timeout_s", "s",
+                      "A client that sends no complete request for this long is disconnected")
+               .above(0)
+               .at_most(3600),
+           &ServeSettings::timeout_s);
+    b.bind(
+        integer_field("trail_steps", "steps", "Recent cells of each UAV kept for the page's trails")
+            .in_range(0, 1000),
+        &ServeSettings::trail_steps);
+    return b;
+  }();
+  return b;
+}
+
+}  // namespace
+
 void declare_serve_keys(config::Schema& schema) {
-  schema.add(config::string_key("serve.address", "127.0.0.1",
-                                "Address to listen on; anything but loopback must be asked for "
-                                "(0.0.0.0 = every interface)"));
-  schema.add(config::integer_key("serve.port", 8080, "",
-                                 "TCP port; 0 = any free port (the bound one is printed)")
-                 .in_range(0, 65535)
-                 .with_alias("port"));
-  schema.add(config::real_key("serve.steps_per_second", 2.0, "steps/s",
-                              "Simulated steps per wall-clock second of the live simulation")
-                 .above(0)
-                 .at_most(1000));
-  schema.add(config::integer_key("serve.seed", 0, "",
-                                 "Seed of the first live episode; later episodes take the next")
-                 .at_least(0));
-  schema.add(config::choice_key("serve.arrivals", "on", {"on", "off"},
-                                "Random task arrivals; off: only operators (and clinic restocks) "
-                                "create tasks"));
-  schema.add(config::choice_key("serve.episode_end", "reset", {"reset", "pause"},
-                                "When a live episode ends: reset with the next seed, or pause "
-                                "until a reset is asked for"));
-  schema.add(config::bool_key("serve.start_paused", false,
-                              "Start the live simulation (or the replay) paused"));
-  schema.add(config::integer_key("serve.max_body_bytes", 16384, "bytes",
-                                 "Largest request body accepted; larger ones get 413")
-                 .in_range(64, 1 << 24));
-  schema.add(config::real_key("serve.timeout_s", 10.0, "s",
-                              "A client that sends no complete request for this long is "
-                              "disconnected")
-                 .above(0)
-                 .at_most(3600));
-  schema.add(config::integer_key("serve.trail_steps", 12, "steps",
-                                 "Recent cells of each UAV kept for the page's trails")
-                 .in_range(0, 1000));
+  serve_bindings().declare(schema, "serve", ServeSettings{});
 }
 
 ServeSettings serve_settings_from(const config::Config& config) {
-  ServeSettings s;
-  s.address = config.get_string("serve.address");
+  ServeSettings s = serve_bindings().read(config, "serve");
   boost::system::error_code error;
   boost::asio::ip::make_address(s.address, error);
   if (error) {
     throw UsageError("serve.address: '" + s.address +
                      "' is not an IPv4 or IPv6 address (e.g. 127.0.0.1, ::1, 0.0.0.0)");
   }
-  s.port = config.get_int("serve.port");
-  s.steps_per_second = config.get_real("serve.steps_per_second");
-  s.seed = static_cast<std::uint64_t>(config.get_int("serve.seed"));
-  s.arrivals = config.get_string("serve.arrivals") == "on";
-  s.episode_end =
-      config.get_string("serve.episode_end") == "pause" ? EpisodeEnd::kPause : EpisodeEnd::kReset;
-  s.start_paused = config.get_bool("serve.start_paused");
-  s.max_body_bytes = config.get_int("serve.max_body_bytes");
-  s.timeout_s = config.get_real("serve.timeout_s");
-  s.trail_steps = config.get_int("serve.trail_steps");
   return s;
 }
 
