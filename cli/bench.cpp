@@ -136,7 +136,8 @@ int run_bench(const Args& args) {
     options.repeats = settings.repeats;
     std::printf(
         "bench env: simulator steps with observations, random actions, %d environments, "
-        "median of %d runs (ratio: speed-up over 1 thread)\n",
+        "median of %d runs (ratio: speed-up over 1 thread; for the phase_ rows, one thread's time "
+        "per environment step in each phase of the step and its share)\n",
         options.envs, options.repeats);
     rows = bench_env(env, options);
   } else if (suite == "serve") {

@@ -1,5 +1,6 @@
 #include "core/registry.h"
 
+#include "core/env/env_keys.h"
 #include "core/error.h"
 
 namespace uavmarl {
@@ -52,8 +53,13 @@ void check_key_section(const AlgorithmEntry& entry, const std::string& origin) {
   const std::string who = "algorithm '" + entry.name + "' from " + origin;
   if (!entry.declare_keys) return;
   if (entry.key_section.empty()) throw UsageError(who + " declares keys but names no key section");
-  for (const char* taken : {"run", "eval", "train", "bench", "sweep", "serve", "nn"}) {
-    if (entry.key_section == taken) {
+  config::Schema env_keys;
+  declare_env_keys(env_keys);
+  const std::vector<std::string> env_sections = env_keys.sections();
+  std::vector<std::string> taken = {"run", "eval", "train", "bench", "sweep", "serve", "nn"};
+  taken.insert(taken.end(), env_sections.begin(), env_sections.end());
+  for (const std::string& section : taken) {
+    if (entry.key_section == section) {
       throw UsageError(who + " takes the section '" + entry.key_section +
                        "', which uavmarl's own keys use");
     }

@@ -62,6 +62,16 @@ fs::path prepare_output_path(const fs::path& final_path, ExistingFile existing) 
   return prepare_output(final_path, existing);
 }
 
+void commit_partial(const fs::path& partial, const fs::path& final_path) {
+  std::error_code error;
+  fs::rename(partial, final_path, error);
+  if (!error) return;
+  std::error_code ignored;
+  fs::remove(partial, ignored);
+  throw RunError("cannot rename " + quoted(partial) + " to " + quoted(final_path) + ": " +
+                 error.message());
+}
+
 fs::path partial_path_for(const fs::path& final_path) {
   fs::path partial = final_path;
   partial += ".partial";
@@ -115,14 +125,8 @@ void AtomicOutputFile::commit() {
     discard();
     throw;
   }
-  std::error_code error;
-  fs::rename(partial_path_, final_path_, error);
-  if (error) {
-    discard();
-    throw RunError("cannot rename " + quoted(partial_path_) + " to " + quoted(final_path_) + ": " +
-                   error.message());
-  }
-  pending_ = false;
+  pending_ = false;  // commit_partial removes the partial file itself if it fails
+  commit_partial(partial_path_, final_path_);
 }
 
 void AtomicOutputFile::keep_partial() {

@@ -22,6 +22,10 @@ std::filesystem::path partial_path_for(const std::filesystem::path& final_path);
 std::filesystem::path prepare_output_path(const std::filesystem::path& final_path,
                                           ExistingFile existing);
 
+// Renames the complete PARTIAL over FINAL_PATH; on failure removes PARTIAL and throws
+// RunError naming both. Every atomic output (HDF5 or text) ends here.
+void commit_partial(const std::filesystem::path& partial, const std::filesystem::path& final_path);
+
 class AtomicOutputFile {
  public:
   // Creates FINAL_PATH's directories and FINAL_PATH.partial (truncating a stale one).

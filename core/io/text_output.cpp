@@ -39,13 +39,7 @@ void write_text_atomically(const fs::path& final_path, std::string_view text,
     fs::remove(partial, error);
     throw;
   }
-  fs::rename(partial, final_path, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(partial, ignored);
-    throw RunError("cannot rename '" + partial.string() + "' to '" + final_path.string() +
-                   "': " + error.message());
-  }
+  h5::commit_partial(partial, final_path);
 }
 
 }  // namespace uavmarl::io

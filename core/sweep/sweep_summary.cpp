@@ -1,4 +1,5 @@
 #include "core/sweep/sweep_summary.h"
+#include "core/io/atomic_file.h"
 
 #include <unistd.h>
 
@@ -176,13 +177,7 @@ void write_summary(const fs::path& folder, const h5::Table& table, const RunMeta
     fs::remove(partial, error);
     throw;
   }
-  fs::rename(partial, final_path, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(partial, ignored);
-    throw RunError("cannot rename '" + partial.string() + "' to '" + final_path.string() +
-                   "': " + error.message());
-  }
+  h5::commit_partial(partial, final_path);
 }
 
 void check_manifest(const fs::path& folder, const config::Config& base) {

@@ -41,6 +41,8 @@ TEST(RegistrySections, AnAlgorithmsKeysLieInItsOwnSection) {
             std::string::npos);
   EXPECT_NE(refusal(entry_declaring("train", "train.lr")).find("uavmarl's own keys"),
             std::string::npos);
+  EXPECT_NE(refusal(entry_declaring("reward", "reward.bonus")).find("uavmarl's own keys"),
+            std::string::npos);  // an environment section too
 }
 
 }  // namespace
