@@ -20,6 +20,12 @@ if(UAVMARL_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Our shared libraries never rely on a symbol being interposed, so calls inside them may
+# bind locally and inline: bench env measured +3.6% (6.24 M against 6.02 M agent-steps/s at
+# N = 8, one thread, median of 3 alternating runs; README, "Speed").
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 # GCC 12 at -O3 reports std::string concatenation as overlapping memcpy (-Wrestrict), a
 # known false positive of that release (GCC bug 105651); silenced there alone.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
