@@ -9,7 +9,6 @@
 #include <cstring>
 #include <memory>
 
-#include "algorithms/register_builtin.h"
 #include "cli/registry_setup.h"
 #include "core/config/ini_source.h"
 #include "core/env/env_keys.h"
@@ -18,21 +17,13 @@
 #include "core/io/file.h"
 #include "core/io/group.h"
 #include "core/train/checkpoint_file.h"
-#include "plugins/plugin_loader.h"
+#include "tests/support/builtin_registry.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
 namespace {
 
-const Registry& registry() {
-  static const Registry* r = [] {
-    auto* built = new Registry;
-    register_builtin_algorithms(*built);
-    load_plugins_from(*built, UAVMARL_PLUGIN_DIR);
-    return built;
-  }();
-  return *r;
-}
+const Registry& registry() { return test::builtin_registry(); }
 
 std::vector<std::string> algorithm_names() {
   std::vector<std::string> names;

@@ -1,19 +1,10 @@
 #include "tests/core/serve/test_server.h"
 
-#include "algorithms/register_builtin.h"
-#include "plugins/plugin_loader.h"
+#include "tests/support/builtin_registry.h"
 
 namespace uavmarl::test {
 
-const Registry& serve_registry() {
-  static const Registry* registry = [] {
-    auto* built = new Registry;
-    register_builtin_algorithms(*built);
-    load_plugins_from(*built, UAVMARL_PLUGIN_DIR);
-    return built;
-  }();
-  return *registry;
-}
+const Registry& serve_registry() { return builtin_registry(); }
 
 ServeSettings quiet_settings() {
   ServeSettings s;

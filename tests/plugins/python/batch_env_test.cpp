@@ -11,26 +11,17 @@
 #include <stdexcept>
 #include <vector>
 
-#include "algorithms/register_builtin.h"
 #include "core/error.h"
 #include "core/eval/evaluator.h"
-#include "plugins/plugin_loader.h"
 #include "plugins/python/batch_env.h"
 #include "plugins/python/batch_policy.h"
 #include "tests/support/allocation_counter.h"
+#include "tests/support/builtin_registry.h"
 
 namespace uavmarl::python {
 namespace {
 
-const Registry& registry() {
-  static const Registry* r = [] {
-    auto* built = new Registry;
-    register_builtin_algorithms(*built);
-    load_plugins_from(*built, UAVMARL_PLUGIN_DIR);
-    return built;
-  }();
-  return *r;
-}
+const Registry& registry() { return test::builtin_registry(); }
 
 EnvConfig small_world(int fleet) {
   EnvConfig c;  // Brussels
