@@ -8,7 +8,8 @@ at two steps). Takes the screenshots the README shows (serve-live.png, serve-rep
 into OUT_DIR; --update-reference copies them to results/reference/.
 
 usage: browser_test.py UAVMARL_BINARY OUT_DIR [--update-reference]
-Exits 77 (ctest's skip code) only when chromium is not installed.
+Exits 77 (ctest's skip code) only when chromium is not installed or cannot render even a
+plain page on this machine (printed; UAVMARL_REQUIRE_BROWSER=1 makes that a failure).
 """
 import html.parser
 import json
@@ -200,6 +201,22 @@ def replay(binary, work, out_dir):
 def main():
     if shutil.which("chromium") is None:
         print("chromium is not installed: skipped")
+        return SKIP
+    # Whether chromium runs here at all, on a page that uses nothing of uavmarl's: a machine
+    # where it cannot start (a container without what it needs) is the environment's
+    # failure, reported with chromium's own words and skipped unless
+    # UAVMARL_REQUIRE_BROWSER=1; once it runs, every check of the page must pass.
+    try:
+        probe = chromium("--dump-dom", "data:text/html,<p id=probe>ok</p>")
+        runs = probe.returncode == 0 and 'id="probe"' in probe.stdout
+        reason = f"exit {probe.returncode}: {probe.stderr[-2000:]}"
+    except subprocess.TimeoutExpired:
+        runs, reason = False, f"no answer in {BROWSER_TIMEOUT_S} s"
+    if not runs:
+        print(f"chromium does not run on this machine ({reason})", file=sys.stderr)
+        if os.environ.get("UAVMARL_REQUIRE_BROWSER") == "1":
+            return 1
+        print("SKIP: chromium cannot render a page here (see above)")
         return SKIP
     binary, out_dir = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
     os.makedirs(out_dir, exist_ok=True)
