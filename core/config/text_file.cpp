@@ -55,6 +55,13 @@ int line_of(std::string_view text, std::size_t at) {
 
 }  // namespace
 
+std::string_view trim(std::string_view text, std::string_view whitespace) {
+  const auto first = text.find_first_not_of(whitespace);
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(whitespace);
+  return text.substr(first, last - first + 1);
+}
+
 void check_text(std::string_view text, std::string_view source) {
   std::size_t at = 0;
   while (at < text.size()) {

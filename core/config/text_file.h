@@ -14,6 +14,10 @@ namespace uavmarl::config {
 // KIND names what the file is ("scenario file").
 std::string read_text_file(const std::string& path, std::string_view kind = "config file");
 
+// TEXT without the WHITESPACE characters at its ends: what the INI and scenario readers
+// take of a line or a field.
+std::string_view trim(std::string_view text, std::string_view whitespace = " \t");
+
 // Throws UsageError "SOURCE:LINE: not a text file (NUL byte)" or "(invalid UTF-8)".
 void check_text(std::string_view text, std::string_view source);
 

@@ -14,12 +14,8 @@
 namespace uavmarl {
 namespace {
 
-std::string trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(first, last - first + 1));
-}
+// A CSV field or line without surrounding blanks (a CR of a Windows line end included).
+std::string trim(std::string_view s) { return std::string(config::trim(s, " \t\r")); }
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> fields;
