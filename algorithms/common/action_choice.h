@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "core/random/rng.h"
 #include "core/nn/categorical.h"
+#include "core/random/rng.h"
 
 namespace uavmarl {
 

@@ -8,13 +8,13 @@
 #include <tbb/task_arena.h>
 
 #include "core/env/env.h"
-#include "core/random/rng.h"
 #include "core/nn/adam.h"
 #include "core/nn/categorical.h"
 #include "core/nn/gemm.h"
 #include "core/nn/init.h"
 #include "core/nn/mlp.h"
 #include "core/nn/parameter_set.h"
+#include "core/random/rng.h"
 
 namespace uavmarl {
 namespace {

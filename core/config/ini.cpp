@@ -11,7 +11,6 @@ namespace {
 
 constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
-
 bool is_comment(std::string_view trimmed) {
   return !trimmed.empty() && (trimmed.front() == '#' || trimmed.front() == ';');
 }

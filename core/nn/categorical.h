@@ -15,8 +15,8 @@
 
 #include <span>
 
-#include "core/random/rng.h"
 #include "core/nn/tensor.h"
+#include "core/random/rng.h"
 
 namespace uavmarl::nn {
 

@@ -22,12 +22,12 @@
 
 #include <string_view>
 
-#include "core/random/rng.h"
 #include "core/nn/activation.h"
 #include "core/nn/gemm.h"
 #include "core/nn/parameter_set.h"
 #include "core/nn/precision.h"
 #include "core/nn/tensor.h"
+#include "core/random/rng.h"
 
 namespace uavmarl::nn {
 

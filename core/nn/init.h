@@ -14,8 +14,8 @@
 // xavier_uniform.
 #pragma once
 
-#include "core/random/rng.h"
 #include "core/nn/tensor.h"
+#include "core/random/rng.h"
 
 namespace uavmarl::nn {
 

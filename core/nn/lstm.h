@@ -21,9 +21,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/random/rng.h"
 #include "core/nn/parameter_set.h"
 #include "core/nn/tensor.h"
+#include "core/random/rng.h"
 
 namespace uavmarl::nn {
 

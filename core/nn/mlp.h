@@ -11,12 +11,12 @@
 #include <string_view>
 #include <vector>
 
-#include "core/random/rng.h"
 #include "core/nn/activation.h"
 #include "core/nn/dense.h"
 #include "core/nn/parameter_set.h"
 #include "core/nn/precision.h"
 #include "core/nn/tensor.h"
+#include "core/random/rng.h"
 
 namespace uavmarl::nn {
 

@@ -8,8 +8,8 @@
 
 #include "algorithms/common/actor_critic.h"
 #include "core/env/env.h"
-#include "core/random/rng.h"
 #include "core/nn/init.h"
+#include "core/random/rng.h"
 
 namespace uavmarl {
 namespace {

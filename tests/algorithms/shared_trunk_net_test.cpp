@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/env/env.h"
-#include "core/random/rng.h"
 #include "core/nn/init.h"
+#include "core/random/rng.h"
 
 namespace uavmarl {
 namespace {

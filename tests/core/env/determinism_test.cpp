@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "core/env/env.h"
-#include "core/random/rng.h"
 #include "core/env/vec_env.h"
+#include "core/random/rng.h"
 #include "tests/core/env/env_test_helpers.h"
 
 namespace uavmarl {

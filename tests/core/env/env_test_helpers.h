@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "core/env/env.h"
-#include "core/random/rng.h"
 #include "core/env/scenario.h"
 #include "core/error.h"
+#include "core/random/rng.h"
 
 namespace uavmarl::envtest {
 

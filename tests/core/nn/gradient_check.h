@@ -7,9 +7,9 @@
 
 #include <functional>
 
-#include "core/random/rng.h"
 #include "core/nn/init.h"
 #include "core/nn/tensor.h"
+#include "core/random/rng.h"
 
 namespace uavmarl::nn::testing {
 
