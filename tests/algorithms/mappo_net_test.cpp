@@ -10,6 +10,7 @@
 #include "core/env/env.h"
 #include "core/nn/init.h"
 #include "core/random/rng.h"
+#include "tests/algorithms/policy_value_gradient_check.h"
 
 namespace uavmarl {
 namespace {
@@ -43,34 +44,9 @@ TEST(MappoNet, CriticReadsTheWholeInputTheActorOnlyTheObservation) {
 TEST(MappoNet, ActorAndCriticGradientsMatchFiniteDifferences) {
   ActorCritic net(kObs, {16, 8}, 4, nn::Precision::kF32, kInput);
   const nn::Matrix<float> input = random_matrix(kInput, kBatch, 5);
-  // L = sum(G_logits .* logits) + sum(G_value .* values): dL/dlogits = G_logits, ...
   const nn::Matrix<float> logits_grad = random_matrix(kActionCount, kBatch, 6);
   const nn::Matrix<float> value_grad = random_matrix(1, kBatch, 7);
-  const auto loss = [&] {
-    const PolicyValue out = net.forward(input);
-    return (out.logits.cast<double>().array() * logits_grad.cast<double>().array()).sum() +
-           (out.values.cast<double>().array() * value_grad.cast<double>().array()).sum();
-  };
-  net.params().zero_grad();
-  net.forward(input);
-  net.backward(logits_grad, value_grad);
-  constexpr float kStep = 1e-2f;
-  for (size_t i = 0; i < net.params().size(); ++i) {
-    auto& p = net.params()[i];
-    Eigen::MatrixXd numeric(p.value.rows(), p.value.cols());
-    for (nn::Index k = 0; k < p.value.size(); ++k) {
-      const float saved = p.value(k);
-      p.value(k) = saved + kStep;
-      const double up = loss();
-      p.value(k) = saved - kStep;
-      const double down = loss();
-      p.value(k) = saved;
-      numeric(k) = (up - down) / (2.0 * kStep);
-    }
-    const Eigen::MatrixXd analytic = p.grad.cast<double>();
-    ASSERT_GT(numeric.norm(), 1e-3) << p.name;
-    EXPECT_LT((analytic - numeric).norm() / (analytic.norm() + numeric.norm()), 1e-2) << p.name;
-  }
+  test::expect_policy_value_gradients(net, input, logits_grad, value_grad);
   // The critic's first layer has a gradient on its global-state columns too.
   EXPECT_GT(net.params().find("critic/0/weight")->grad.rightCols(kGlobal).norm(), 0.0f);
 }

@@ -12,6 +12,7 @@
 #include "core/env/env.h"
 #include "core/nn/init.h"
 #include "core/random/rng.h"
+#include "tests/algorithms/policy_value_gradient_check.h"
 
 namespace uavmarl {
 namespace {
@@ -38,35 +39,9 @@ TEST(SharedTrunkNet, NamesTrunkAndHeadTensors) {
 TEST(SharedTrunkNet, TrunkGetsBothHeadsGradients) {
   SharedTrunkActorCritic net(kObs, {16, 8}, 2);
   const nn::Matrix<float> obs = random_matrix(kObs, kBatch, 3);
-  // L = sum(G_logits .* logits) + sum(G_value .* values): dL/dlogits = G_logits, ...
   const nn::Matrix<float> logits_grad = random_matrix(kActionCount, kBatch, 4);
   const nn::Matrix<float> value_grad = random_matrix(1, kBatch, 5);
-  const auto loss = [&] {
-    const PolicyValue out = net.forward(obs);
-    return static_cast<double>(
-        (out.logits.cast<double>().array() * logits_grad.cast<double>().array()).sum() +
-        (out.values.cast<double>().array() * value_grad.cast<double>().array()).sum());
-  };
-  net.params().zero_grad();
-  net.forward(obs);
-  net.backward(logits_grad, value_grad);
-  constexpr float kStep = 1e-2f;  // float: a wide step, a loose tolerance
-  for (size_t i = 0; i < net.params().size(); ++i) {
-    auto& p = net.params()[i];
-    Eigen::MatrixXd numeric(p.value.rows(), p.value.cols());
-    for (nn::Index k = 0; k < p.value.size(); ++k) {
-      const float saved = p.value(k);
-      p.value(k) = saved + kStep;
-      const double up = loss();
-      p.value(k) = saved - kStep;
-      const double down = loss();
-      p.value(k) = saved;
-      numeric(k) = (up - down) / (2.0 * kStep);
-    }
-    const Eigen::MatrixXd analytic = p.grad.cast<double>();
-    ASSERT_GT(numeric.norm(), 1e-3) << p.name;
-    EXPECT_LT((analytic - numeric).norm() / (analytic.norm() + numeric.norm()), 1e-2) << p.name;
-  }
+  test::expect_policy_value_gradients(net, obs, logits_grad, value_grad);
 }
 
 TEST(SharedTrunkNet, ValueGradientAloneReachesTheTrunkButNotTheLogitsHead) {
