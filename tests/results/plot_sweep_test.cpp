@@ -28,7 +28,6 @@ namespace fs = std::filesystem;
 using test::CommandResult;
 using test::ScratchDir;
 
-const std::string kSource = UAVMARL_SOURCE_DIR;
 using test::kTinyWorld;
 const std::string kExperiment = "results/tiny";  // where --run.experiment tiny writes
 // PPO on the tiny world: 6 iterations of 500 environment steps, well under a second.
@@ -38,8 +37,7 @@ const std::string kTinyPpo =
 
 // Like test::run_uavmarl, for the Python script: Debian's interpreter, which has h5py.
 CommandResult run_plot_sweep(const std::string& arguments, const std::string& directory) {
-  return test::run_shell("cd '" + directory + "' && /usr/bin/python3 '" + kSource +
-                         "/results/plot_sweep.py' " + arguments + " 2>&1");
+  return test::run_results_script("plot_sweep.py", arguments, directory);
 }
 
 std::string read_text(const std::string& path) {

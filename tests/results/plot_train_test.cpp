@@ -22,7 +22,6 @@ namespace fs = std::filesystem;
 using test::CommandResult;
 using test::ScratchDir;
 
-const std::string kSource = UAVMARL_SOURCE_DIR;
 // PPO on the tiny world: 6 iterations of 500 environment steps, well under a second.
 const std::string kTinyPpo =
     " --algo ppo --ppo.hidden 32,32 --ppo.num_epochs 2 --ppo.train_batch_size 500 "
@@ -30,8 +29,7 @@ const std::string kTinyPpo =
 
 // Debian's interpreter, which has h5py.
 CommandResult run_plot_train(const std::string& arguments, const std::string& directory) {
-  return test::run_shell("cd '" + directory + "' && /usr/bin/python3 '" + kSource +
-                         "/results/plot_train.py' " + arguments + " 2>&1");
+  return test::run_results_script("plot_train.py", arguments, directory);
 }
 
 size_t file_size_or_zero(const std::string& path) {

@@ -23,12 +23,9 @@ namespace fs = std::filesystem;
 using test::CommandResult;
 using test::ScratchDir;
 
-const std::string kSource = UAVMARL_SOURCE_DIR;
-
 CommandResult run_render(const std::string& arguments, const std::string& directory,
                          const std::string& environment = "") {
-  return test::run_shell("cd '" + directory + "' && " + environment + " /usr/bin/python3 '" +
-                         kSource + "/results/render_episode.py' " + arguments + " 2>&1");
+  return test::run_results_script("render_episode.py", arguments, directory, environment);
 }
 
 // Frames of the GIF or MP4 at PATH, counted by Pillow or ffprobe; -1 if unreadable.

@@ -17,6 +17,13 @@ CommandResult run_uavmarl(const std::string& arguments, const std::string& direc
                    " 2>&1");
 }
 
+CommandResult run_results_script(const std::string& script, const std::string& arguments,
+                                 const std::string& directory, const std::string& environment) {
+  return run_shell("cd '" + directory + "' && " + environment + " /usr/bin/python3 '" +
+                   std::string(UAVMARL_SOURCE_DIR) + "/results/" + script + "' " + arguments +
+                   " 2>&1");
+}
+
 CommandResult run_shell(const std::string& command) {
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");

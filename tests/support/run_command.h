@@ -19,4 +19,10 @@ CommandResult run_shell(const std::string& command);
 // `arguments` is appended to the binary's path as shell words; runs in `directory`.
 CommandResult run_uavmarl(const std::string& arguments, const std::string& directory = ".");
 
+// One of the post-processing scripts, results/SCRIPT, with Debian's interpreter (which has
+// h5py, pandas, matplotlib), in DIRECTORY, stderr with stdout; ENVIRONMENT ("NAME=value ...")
+// goes before the command.
+CommandResult run_results_script(const std::string& script, const std::string& arguments,
+                                 const std::string& directory, const std::string& environment = "");
+
 }  // namespace uavmarl::test
