@@ -226,7 +226,9 @@ TEST_P(EvalRecording, ReplaysFromTheEpisodeSeedToTheRecordedFinalState) {
       ASSERT_EQ(rows_now, row(reward_rows, t)) << "reward_rows, step " << t;
     }
     EXPECT_TRUE(env.done());
-    if (e == 0) EXPECT_EQ(end.terminated, GetParam().terminates);
+    if (e == 0) {
+      EXPECT_EQ(end.terminated, GetParam().terminates);
+    }
 
     // The final state is the replayed Env's after the last action.
     const auto final_state =
