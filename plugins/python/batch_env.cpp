@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -61,6 +62,11 @@ void BatchEnv::reset_env(int k, uint64_t episode) {
   if (k < 0 || k >= num_envs()) {
     throw std::out_of_range("environment " + std::to_string(k) + " of " +
                             std::to_string(num_envs()));
+  }
+  // Episode seeds are numbered by int (evaluation_episode_seed), as in `uavmarl eval`.
+  if (episode > static_cast<uint64_t>(std::numeric_limits<int>::max())) {
+    throw std::invalid_argument("episode: " + std::to_string(episode) +
+                                " is beyond the last episode a seed gives (2147483647)");
   }
   start_episode(k, episode);
   std::fill_n(rewards_.begin() + static_cast<std::ptrdiff_t>(k) * fleet_size_, fleet_size_, 0.0f);

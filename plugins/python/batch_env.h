@@ -55,7 +55,9 @@ class BatchEnv {
   // Every environment starts its first episode under base seed SEED (episode k).
   void reset(uint64_t seed);
   // Environment k starts evaluation episode EPISODE of the current base seed; its later
-  // auto-resets continue with EPISODE + E, EPISODE + 2 E, ...
+  // auto-resets continue with EPISODE + E, EPISODE + 2 E, ... Throws std::out_of_range for
+  // another K, std::invalid_argument for an EPISODE past 2^31 - 1 (seeds number episodes by
+  // int).
   void reset_env(int k, uint64_t episode);
 
   // The actions of the next step, environment-major (agents() values); fill, then step().

@@ -208,10 +208,6 @@ void bind_batch_env(py::module_& module) {
           "reset_env",
           [](BatchEnv& b, int k, uint64_t episode) {
             check_env_index(b, k);
-            if (episode > static_cast<uint64_t>(INT32_MAX)) {
-              throw py::value_error("episode: " + std::to_string(episode) +
-                                    " is beyond the last episode a seed gives (2147483647)");
-            }
             const HoldInUse hold(b.in_use, "this VecEnv");
             b.reset_env(k, episode);
           },

@@ -133,6 +133,13 @@ class Seeds(unittest.TestCase):
         np.testing.assert_array_equal(first["uav_0"], env.reset(seed=3)[0]["uav_0"])
         with self.assertRaisesRegex(ValueError, "episode"):
             env.reset(options={"episode": -1})
+        # Seeds number episodes by int: a larger index is refused, not wrapped to episode 0.
+        with self.assertRaisesRegex(ValueError, "beyond the last episode a seed gives"):
+            env.reset(options={"episode": 2**32})
+        with self.assertRaisesRegex(ValueError, "beyond the last episode a seed gives"):
+            env.reset(options={"episode": 2**31})
+        env.reset(options={"episode": 2**31 - 1})
+        self.assertEqual(env.episode, 2**31 - 1)
 
     def test_the_default_seed_is_run_seed(self):
         env = uavmarl.ParallelEnv(support.tiny_config(run__seed=6))
