@@ -53,11 +53,13 @@ void check_key_section(const AlgorithmEntry& entry, const std::string& origin) {
   const std::string who = "algorithm '" + entry.name + "' from " + origin;
   if (!entry.declare_keys) return;
   if (entry.key_section.empty()) throw UsageError(who + " declares keys but names no key section");
-  config::Schema env_keys;
-  declare_env_keys(env_keys);
-  const std::vector<std::string> env_sections = env_keys.sections();
-  std::vector<std::string> taken = {"run", "eval", "train", "bench", "sweep", "serve", "nn"};
-  taken.insert(taken.end(), env_sections.begin(), env_sections.end());
+  static const std::vector<std::string> taken = [] {  // built once, not per registration
+    std::vector<std::string> sections = {"run", "eval", "train", "bench", "sweep", "serve", "nn"};
+    config::Schema env_keys;
+    declare_env_keys(env_keys);
+    for (const std::string& section : env_keys.sections()) sections.push_back(section);
+    return sections;
+  }();
   for (const std::string& section : taken) {
     if (entry.key_section == section) {
       throw UsageError(who + " takes the section '" + entry.key_section +
