@@ -4,7 +4,7 @@
 // (int64: integers, flags, enums) and, where it has reals, PART_reals (float64), one row
 // per struct in the list's order, so the file is deterministic, readable from h5py, and
 // has no column list other than the struct's own:
-//   attributes  format, num_envs, fleet_size, env_config ("key = value" lines), and each
+//   attributes  format, num_envs, fleet_size, env_config (the environment keys as INI), and each
 //               dataset's column names (DATASET_columns, checked on load: another build's
 //               layout is refused rather than misread)
 //   seed                 uint64 []         the VecEnv's seed (episode seeds derive from it)
@@ -33,7 +33,6 @@
 
 #include "core/checkpoint/field_codec.h"
 #include "core/config/config.h"
-#include "core/config/ini.h"
 #include "core/config/key_differences.h"
 #include "core/config/schema.h"
 #include "core/env/env_keys.h"
@@ -120,8 +119,8 @@ struct PartData {
 
 std::string columns_attr(const std::string& dataset) { return dataset + "_columns"; }
 
-// The environment keys as INI text, one "key = value" line each: what must match for a
-// state to be resumed.
+// The environment keys of ENV: what must match for a state to be resumed. Stored as its
+// INI text (Config::to_ini, without comments).
 config::Config env_config(const EnvConfig& env) {
   static const config::Schema schema = [] {
     config::Schema s;
@@ -133,20 +132,12 @@ config::Config env_config(const EnvConfig& env) {
   return config;
 }
 
-std::string env_config_text(const config::Config& config) {
-  std::string text;
-  for (const auto& spec : config.schema().keys()) {
-    text += spec.name + " = " + config::quote_ini_value(config.get_text(spec.name)) + "\n";
-  }
-  return text;
-}
-
 // "tasks.max_active = 10 in the checkpoint, 12 in this run; ..." for the keys that differ.
 std::string describe(const std::vector<config::KeyDifference>& differences) {
   std::string out;
   for (const auto& d : differences) {
     out += (out.empty() ? "" : "; ") +
-           (d.wanted == "(no such key)"
+           (d.wanted == config::kNoSuchKey
                 ? d.key + " is in the checkpoint but not in this build"
                 : d.key + " = " + d.stored + " in the checkpoint, " + d.wanted + " in this run");
   }
@@ -213,7 +204,7 @@ void check_compatible(h5::Location group, const VecEnv& envs) {
   }
   const std::string saved_config = h5::read_string_attr(group, "env_config");
   const config::Config config = env_config(envs.env(0).config());
-  if (saved_config != env_config_text(config)) {
+  if (saved_config != config.to_ini(false)) {
     throw UsageError(
         name + ": the checkpoint's environments were configured otherwise: " +
         describe(config::stored_key_differences(saved_config, config, name + " env_config")));
@@ -288,7 +279,7 @@ void save_vec_env_state(h5::Location group, const VecEnv& envs) {
   h5::write_string_attr(group, "format", kFormat);
   h5::write_int_attr(group, "num_envs", num_envs);
   h5::write_int_attr(group, "fleet_size", envs.fleet_size());
-  h5::write_string_attr(group, "env_config", env_config_text(env_config(config)));
+  h5::write_string_attr(group, "env_config", env_config(config).to_ini(false));
   const uint64_t seed = envs.seed();
   h5::write_array<uint64_t>(group, "seed", &seed, {});
   const std::vector<int64_t> cells = facility_cells(scenario);

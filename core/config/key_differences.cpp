@@ -26,7 +26,7 @@ std::vector<KeyDifference> stored_key_differences(std::string_view stored_ini, c
   for (const IniEntry& entry : parse_ini(stored_ini, source)) {
     if (left_out && left_out(entry.key)) continue;
     if (!wanted.schema().contains(entry.key)) {
-      out.push_back({entry.key, entry.value, "(no such key)"});
+      out.push_back({entry.key, entry.value, kNoSuchKey});
     } else {
       known_text += entry.key + " = " + quote_ini_value(entry.value) + "\n";
     }

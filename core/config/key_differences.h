@@ -13,6 +13,9 @@
 
 namespace uavmarl::config {
 
+// The wanted text of a stored key the schema lacks.
+inline constexpr const char* kNoSuchKey = "(no such key)";
+
 struct KeyDifference {
   std::string key;
   std::string stored;  // the stored value, as INI text
