@@ -21,7 +21,8 @@ struct FieldColumns {
 
 template <class S, class List>
 FieldColumns field_columns(List&& list) {
-  const S sample{};
+  const S sample =
+      S();  // value-initialised: no aggregate init of members with explicit constructors
   FieldColumns columns;
   list(sample, [&]<class F>(std::string_view name, const F&) {
     const bool real = std::is_floating_point_v<F>;
