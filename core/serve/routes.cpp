@@ -5,6 +5,7 @@
 
 #include "core/embedded.h"
 #include "core/serve/request_json.h"
+#include "core/serve/state_json.h"
 
 namespace uavmarl {
 namespace {
@@ -39,12 +40,9 @@ HttpResponse page_file(std::string_view path) {
   return {200, "text/html; charset=utf-8", html, "", false};
 }
 
-// Text a client sent (a path, a name) may be invalid UTF-8: it is replaced, never thrown on.
 HttpResponse json_response(const ApiReply& reply) {
   return {reply.status, "application/json",
-          std::make_shared<const std::string>(
-              reply.body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)),
-          "", false};
+          std::make_shared<const std::string>(json_text(reply.body)), "", false};
 }
 
 std::string_view path_of(std::string_view target) { return target.substr(0, target.find('?')); }

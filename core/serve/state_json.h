@@ -48,4 +48,10 @@ nlohmann::json state_json(const Env& env, const SessionView& session);
 // metrics that differ. The page merges it into its copy of the state.
 nlohmann::json state_delta(const nlohmann::json& before, const nlohmann::json& after);
 
+// VALUE as the text the server sends. Names and paths from files or clients may be invalid
+// UTF-8: such bytes are replaced, never thrown on (a throw would end the server).
+inline std::string json_text(const nlohmann::json& value) {
+  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 }  // namespace uavmarl

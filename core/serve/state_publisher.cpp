@@ -3,14 +3,6 @@
 #include "core/serve/state_json.h"
 
 namespace uavmarl {
-namespace {
-
-// A replay file's or a scenario's names may hold invalid UTF-8: replaced, never thrown on.
-std::string json_text(const nlohmann::json& value) {
-  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
-}  // namespace
 
 StatePublisher::StatePublisher(ServeSession& session) : session_(session) {
   session_.take_discontinuity();
