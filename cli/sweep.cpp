@@ -136,8 +136,9 @@ int run_sweep(const Args& args) {
     return kExitOk;
   }
   const int threads = resolve_thread_count(run.threads);
-  const RunMetadata metadata{parsed.command_line, base.to_ini(), "sweep",
-                             static_cast<uint64_t>(run.seed), threads};
+  const RunMetadata metadata{
+      parsed.command_line, base.to_ini(), "sweep", static_cast<uint64_t>(run.seed), threads,
+      /*nn_precision=*/""};  // each cell's file records its own
   const auto summarise = [&] {
     sweep::write_summary(folder, sweep::summary_table(all, spec), metadata);
   };

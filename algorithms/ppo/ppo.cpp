@@ -231,8 +231,20 @@ void register_ppo(Registry& registry) {
       {"ppo",
        "PPO, separate actor and critic MLPs (RLlib defaults but for 7 keys: README)",
        "ppo",
-       [](config::Schema& schema) { declare_ppo_keys(schema); },
-       [](const TrainContext& c) { return std::make_unique<Ppo>(c); },
+       [](config::Schema& schema) {
+         declare_ppo_keys(schema);
+         // Off by default (RLlib has no value normalisation); mappo's is on. An ablation
+         // row of the README tests it on ppo alone.
+         schema.add(config::bool_key("ppo.vf_normalize", false,
+                                     "Train the critic on value targets standardised by "
+                                     "their running mean and variance, de-normalised for GAE "
+                                     "(as mappo.vf_normalize)"));
+       },
+       [](const TrainContext& c) {
+         PpoVariant variant;
+         variant.vf_normalize = c.config.get_bool("ppo.vf_normalize");
+         return std::make_unique<Ppo>(c, variant);
+       },
        {}});
   registry.add_algorithm({"ppo-large",
                           "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",

@@ -212,9 +212,11 @@ class Env {
   };
   struct ObservationContext {
     float inv_w = 0, inv_h = 0, inv_max_steps = 0, inv_standard = 0;
+    float offset_x = 0, offset_y = 0;  // multipliers of dx, dy (obs.offsets)
     float active_fraction = 0, pending_fraction = 0, mission_progress = 0;
     int pending_count = 0;
-    std::vector<PendingView> pending;  // capacity max_active
+    std::vector<PendingView> pending;        // capacity max_active
+    std::vector<uint8_t> depot_has_pending;  // per depot (obs.depot_flag), sized once
   };
   void gather_observation_context() const;
   void write_observation_in_context(int uav, float* out) const;

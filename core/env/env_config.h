@@ -15,6 +15,11 @@ inline constexpr int kUrgencyCount = 3;
 // a potential-based term (core/env/RULES.md section 5a).
 enum class Shaping : int { kTable = 0, kPotential = 1 };
 
+// obs.offsets: the unit of the observation's offsets (core/env/RULES.md section 7). kGrid
+// divides dx by the grid width and dy by its height, as every coordinate; kSteps gives
+// them in cells, so one move changes an offset by exactly 1.
+enum class ObsOffsets : int { kGrid = 0, kSteps = 1 };
+
 struct RewardConfig {
   double delivery = 50.0;             // reward.delivery
   double critical_bonus = 20.0;       // reward.critical_bonus (on time only)
@@ -85,6 +90,8 @@ struct EnvConfig {
   // Observation (section 7).
   int obs_pending_tasks = 1;          // obs.pending_tasks
   bool obs_mission_progress = false;  // obs.mission_progress: (delivered + held) / quota
+  bool obs_depot_flag = false;        // obs.depot_flag: a pending task waits at the nearest depot
+  ObsOffsets obs_offsets = ObsOffsets::kGrid;  // obs.offsets
 
   // Step duration dt = cell_m / speed_mps (8 s by default).
   double step_s() const { return cell_m / speed_mps; }

@@ -233,6 +233,16 @@ void add_episode_fields(EnvBindings& b) {
               "Append (deliveries done + tasks held) / tasks_to_complete to "
               "each observation"),
          &EnvConfig::obs_mission_progress);
+  b.bind(flag("obs.depot_flag",
+              "Append 1 when a pending task waits at the nearest depot (the one "
+              "the observation's nearest-depot offset points to), else 0"),
+         &EnvConfig::obs_depot_flag);
+  b.bind(config::choice_key("obs.offsets", "", {"grid", "steps"},
+                            "Unit of every dx, dy in the observation: grid divides by the "
+                            "grid's width and height; steps gives cells (one move = 1)"),
+         &EnvConfig::obs_offsets,
+         config::ChoiceCodec<ObsOffsets>{
+             {{ObsOffsets::kGrid, "grid"}, {ObsOffsets::kSteps, "steps"}}});
 }
 
 const EnvBindings& env_bindings() {

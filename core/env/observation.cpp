@@ -1,7 +1,8 @@
 // The observation of one UAV (core/env/RULES.md section 7), written straight into the
 // caller's buffer: float32, coordinates divided by the grid size. Layout:
 //   own (5) | others 3 x (N-1) | k pending tasks 9 x k | held task (6) | nearest depot (2) |
-//   nearest clinic (2) | global (3) | mission progress (1, with obs.mission_progress)
+//   nearest clinic (2) | global (3) | mission progress (1, with obs.mission_progress) |
+//   depot flag (1, with obs.depot_flag)
 // What every UAV's observation shares (the pending tasks, the scales) is gathered once
 // per call into buffers sized at construction, so nothing here allocates.
 #include <algorithm>
@@ -39,10 +40,15 @@ void Env::gather_observation_context() const {
   c.inv_h = 1.0f / static_cast<float>(scenario_->height());
   c.inv_max_steps = 1.0f / static_cast<float>(config_.max_steps);
   c.inv_standard = 1.0f / static_cast<float>(config_.deadline(Urgency::kStandard));
+  const bool in_steps = config_.obs_offsets == ObsOffsets::kSteps;
+  c.offset_x = in_steps ? 1.0f : c.inv_w;
+  c.offset_y = in_steps ? 1.0f : c.inv_h;
   c.pending_count = 0;
+  if (config_.obs_depot_flag) std::fill(c.depot_has_pending.begin(), c.depot_has_pending.end(), 0);
   for (int index = 0; index < static_cast<int>(state_.tasks.size()); ++index) {
     const Task& task = state_.tasks[index];
     if (task.holder >= 0) continue;
+    if (config_.obs_depot_flag) c.depot_has_pending[task.source_depot] = 1;
     PendingView& view = c.pending[c.pending_count++];
     view.source = scenario_->depot_cell(task.source_depot);
     view.target = scenario_->clinic_cell(task.target_clinic);
@@ -79,8 +85,8 @@ void Env::write_observation_in_context(int i, float* out) const {
   const Uav& self = state_.uavs[i];
   const Cell at = self.cell;
   auto put_offset = [&](Cell to, float* slot) {
-    slot[0] = static_cast<float>(to.x - at.x) * c.inv_w;
-    slot[1] = static_cast<float>(to.y - at.y) * c.inv_h;
+    slot[0] = static_cast<float>(to.x - at.x) * c.offset_x;
+    slot[1] = static_cast<float>(to.y - at.y) * c.offset_y;
   };
 
   // 1. Own state.
@@ -174,7 +180,8 @@ void Env::write_observation_in_context(int i, float* out) const {
   out += 6;
 
   // 5-6. Nearest depot and clinic.
-  put_offset(scenario_->depot_cell(scenario_->nearest_depot(at)), out);
+  const int nearest_depot = scenario_->nearest_depot(at);
+  put_offset(scenario_->depot_cell(nearest_depot), out);
   put_offset(scenario_->clinic_cell(scenario_->nearest_clinic(at)), out + 2);
   out += 4;
 
@@ -182,7 +189,9 @@ void Env::write_observation_in_context(int i, float* out) const {
   out[0] = c.active_fraction;
   out[1] = c.pending_fraction;
   out[2] = static_cast<float>(state_.step) * c.inv_max_steps;
-  if (config_.obs_mission_progress) out[3] = c.mission_progress;
+  out += 3;
+  if (config_.obs_mission_progress) *out++ = c.mission_progress;
+  if (config_.obs_depot_flag) *out++ = c.depot_has_pending[nearest_depot] ? 1.0f : 0.0f;
 }
 
 }  // namespace uavmarl

@@ -24,6 +24,9 @@ std::vector<ObservationBlock> observation_blocks(const EnvConfig& config) {
   if (config.obs_mission_progress) {
     blocks.push_back({"mission_progress", 1, "((delivered + held)/tasks_to_complete)"});
   }
+  if (config.obs_depot_flag) {
+    blocks.push_back({"depot_flag", 1, "(1 if a pending task waits at the nearest depot)"});
+  }
   return blocks;
 }
 
@@ -35,6 +38,9 @@ std::string observation_layout(const EnvConfig& config) {
     text += block.name + " " + std::to_string(at) + ":" + std::to_string(at + block.size) + " " +
             block.fields;
     at += block.size;
+  }
+  if (config.obs_offsets == ObsOffsets::kSteps) {
+    return text + "; x by grid width, y by grid height; dx, dy in cells";
   }
   return text + "; x, dx by grid width, y, dy by grid height";
 }

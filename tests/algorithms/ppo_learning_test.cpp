@@ -87,6 +87,27 @@ TEST(PpoLearning, SameSeedSameCurveWithOneOrTwoThreads) {
   test::expect_same_curve_bits(dir, 4);
 }
 
+// ppo.vf_normalize (off by default, as in RLlib): on, the critic's targets are normalised
+// by running moments that the checkpoint stores, and the run changes; off, none are kept.
+TEST(PpoTraining, VfNormalizeKeepsRunningMomentsOnlyWhenOn) {
+  test::ScratchDir dir;
+  for (const char* flag : {"false", "true"}) {
+    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
+                                         " --train.env_steps 4000 --episodes 5 "
+                                         "--ppo.vf_normalize " +
+                                         flag + " --out n_" + flag + ".h5",
+                                     dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  auto off = h5::File::open_read_only(dir.file("n_false.h5"));
+  auto on = h5::File::open_read_only(dir.file("n_true.h5"));
+  EXPECT_FALSE(h5::has_attr(h5::open_group(off, "train/checkpoint"), "value_norm_count"));
+  EXPECT_EQ(h5::read_double_attr(h5::open_group(on, "train/checkpoint"), "value_norm_count"),
+            4000.0 * 2);  // agent steps: 2 UAVs
+  EXPECT_NE(summary(dir.file("n_false.h5"), "episode_return_mean"),
+            summary(dir.file("n_true.h5"), "episode_return_mean"));
+}
+
 }  // namespace
 }  // namespace uavmarl
 

@@ -32,9 +32,9 @@ std::string error_of(const std::function<void()>& action) {
 }
 
 TEST(EnvKeys, DeclaresOneKeyPerFieldOfEnvConfig) {
-  // 29 scalar fields, 3 urgency probabilities, 3 deadlines and 18 reward fields in
+  // 31 scalar fields, 3 urgency probabilities, 3 deadlines and 18 reward fields in
   // env_config.h, counted by hand: a field added to EnvConfig must be declared too.
-  EXPECT_EQ(env_schema().size(), 53u);
+  EXPECT_EQ(env_schema().size(), 55u);
   const Schema schema = env_schema();
   for (const char* key : {"grid.width",
                           "grid.height",
@@ -88,7 +88,9 @@ TEST(EnvKeys, DeclaresOneKeyPerFieldOfEnvConfig) {
                           "mission.max_steps",
                           "mission.wind_down",
                           "obs.pending_tasks",
-                          "obs.mission_progress"}) {
+                          "obs.mission_progress",
+                          "obs.depot_flag",
+                          "obs.offsets"}) {
     EXPECT_TRUE(schema.contains(key)) << key;
   }
   EXPECT_EQ(schema.find_alias("fleet")->name, "fleet.size");
@@ -135,6 +137,8 @@ TEST(EnvKeys, DefaultsAreEnvConfigDefaults) {
   EXPECT_EQ(env.reward.shaping, Shaping::kTable);
   EXPECT_TRUE(env.wind_down);
   EXPECT_FALSE(env.obs_mission_progress);
+  EXPECT_FALSE(env.obs_depot_flag);
+  EXPECT_EQ(env.obs_offsets, ObsOffsets::kGrid);
   // And all of them at once: the struct written back is the default Config.
   Config written(env_schema());
   set_env_keys(written, expected);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/env/env.h"
+#include "core/env/observation_layout.h"
 #include "tests/core/env/env_test_helpers.h"
 
 namespace uavmarl {
@@ -119,6 +120,74 @@ TEST(Observation, SameStateSeenFromAFarUav) {
       0.2f, 1.0f, 1 / 200.0f};
   // clang-format on
   expect_obs(w.observation(2), expected);
+}
+
+// obs.offsets = steps: every dx, dy of EveryFieldOfAHandBuiltState in cells, everything
+// else (absolute x, y, payload, remaining times, global) unchanged.
+TEST(Observation, OffsetsInStepsAreWholeCells) {
+  EnvConfig c = quiet_config(3);
+  c.obs_offsets = ObsOffsets::kSteps;
+  World w(c);
+  w.place(0, {8, 6}, 3);
+  w.place(1, {9, 6});
+  w.place(2, {20, 20});
+  w.env.inject_task(0, Urgency::kUrgent);
+  w.env.inject_task(1, Urgency::kStandard);
+  w.step({kStay, kStay, kStay});
+  // clang-format off
+  const std::vector<float> expected = {
+      8 / kW, 6 / kW, 3 / 5.0f, 0, 1,
+      1, 0, 0,
+      -3, -1, 1 / 200.0f,
+      1, -3, -1, -3, 4, 0, 1, 0, (10 - 1) / 20.0f,
+      0, 0, 0, 0, 0, 0,
+      -3, -1, -3, 4,
+      0.2f, 1.0f, 1 / 200.0f};
+  // clang-format on
+  expect_obs(w.observation(0), expected);
+  // A move west changes the offsets to everything else by exactly one.
+  w.step({kWest, kStay, kStay});
+  EXPECT_FLOAT_EQ(w.observation(0)[26], -2.0f);  // nearest depot dx
+}
+
+// obs.depot_flag: one float after the global block, 1 while a pending task's source is the
+// nearest depot; a task once picked up no longer counts.
+TEST(Observation, DepotFlagMarksAPendingTaskAtTheNearestDepot) {
+  EnvConfig c = quiet_config(2);
+  c.obs_depot_flag = true;
+  ASSERT_EQ(Env::observation_size(c), 27 + 3 + 1);
+  World w(c);
+  w.place(0, {6, 5});                        // nearest depot 0 (5,5)
+  w.place(1, {20, 20});                      // nearest depot 1 (24,24)
+  w.env.inject_task(1, Urgency::kStandard);  // waits at depot 1
+  w.step({kStay, kStay});
+  EXPECT_FLOAT_EQ(w.observation(0).back(), 0.0f);
+  EXPECT_FLOAT_EQ(w.observation(1).back(), 1.0f);
+  w.place(1, kDepot1);
+  w.step({kStay, kStay});  // UAV 1 on depot 1 picks the task up
+  ASSERT_GE(w.env.find_task(0)->holder, 0);
+  EXPECT_FLOAT_EQ(w.observation(1).back(), 0.0f);
+  w.env.inject_task(0, Urgency::kUrgent);  // now one waits at depot 0
+  w.step({kStay, kStay});
+  EXPECT_FLOAT_EQ(w.observation(0).back(), 1.0f);
+  EXPECT_FLOAT_EQ(w.observation(1).back(), 0.0f);
+}
+
+// With both options on, the blocks keep the layout's order: mission progress, then the flag.
+TEST(Observation, OptionalBlocksFollowTheLayoutOrder) {
+  EnvConfig c = quiet_config(1);
+  c.obs_mission_progress = true;
+  c.obs_depot_flag = true;
+  World w(c);
+  w.env.inject_task(0, Urgency::kStandard);
+  w.place(0, {6, 5});
+  w.step({kStay});
+  const auto obs = w.observation(0);
+  ASSERT_EQ(obs.size(), 29u);
+  EXPECT_FLOAT_EQ(obs[27], 0.0f);  // nothing delivered or held
+  EXPECT_FLOAT_EQ(obs[28], 1.0f);  // the task waits at depot 0
+  EXPECT_NE(observation_layout(c).find("mission_progress 27:28"), std::string::npos);
+  EXPECT_NE(observation_layout(c).find("depot_flag 28:29"), std::string::npos);
 }
 
 TEST(Observation, OthersSortedByDistanceThenId) {
