@@ -12,10 +12,7 @@ void declare_mappo_keys(config::Schema& schema) {
   declare_ppo_keys(schema, "mappo", PpoConfig{},
                    "Hidden layer sizes of actor and critic, comma-separated (the critic's "
                    "input is the observation and the global state)");
-  schema.add(config::bool_key("mappo.vf_normalize", true,
-                              "Train the critic on value targets standardised by their running "
-                              "mean and variance, de-normalised for GAE (MAPPO's ValueNorm, "
-                              "PopArt-free)"));
+  declare_vf_normalize_key(schema, "mappo", true);
 }
 
 void register_mappo(Registry& registry) {

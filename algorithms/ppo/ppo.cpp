@@ -235,10 +235,7 @@ void register_ppo(Registry& registry) {
          declare_ppo_keys(schema);
          // Off by default (RLlib has no value normalisation); mappo's is on. An ablation
          // row of the README tests it on ppo alone.
-         schema.add(config::bool_key("ppo.vf_normalize", false,
-                                     "Train the critic on value targets standardised by "
-                                     "their running mean and variance, de-normalised for GAE "
-                                     "(as mappo.vf_normalize)"));
+         declare_vf_normalize_key(schema, "ppo", false);
        },
        [](const TrainContext& c) {
          PpoVariant variant;
@@ -255,9 +252,12 @@ void register_ppo(Registry& registry) {
                             declare_ppo_keys(schema, "ppo_large", defaults,
                                              "Hidden layer sizes of the trunk shared by actor "
                                              "and critic, comma-separated");
+                            declare_vf_normalize_key(schema, "ppo_large", false);
                           },
                           [](const TrainContext& c) {
-                            return std::make_unique<Ppo>(c, PpoVariant{"ppo_large", true});
+                            PpoVariant variant{"ppo_large", true};
+                            variant.vf_normalize = c.config.get_bool("ppo_large.vf_normalize");
+                            return std::make_unique<Ppo>(c, variant);
                           },
                           {}});
 }

@@ -105,6 +105,13 @@ void declare_ppo_keys(config::Schema& schema) {
 
 PpoConfig ppo_config_from(const config::Config& config) { return ppo_config_from(config, "ppo"); }
 
+void declare_vf_normalize_key(config::Schema& schema, const std::string& section, bool default_on) {
+  schema.add(config::bool_key(section + ".vf_normalize", default_on,
+                              "Train the critic on value targets standardised by their running "
+                              "mean and variance, de-normalised for GAE (MAPPO's ValueNorm, "
+                              "PopArt-free)"));
+}
+
 int ppo_fragment_length(const PpoConfig& c, const TrainSettings& t, int fleet_size) {
   if (c.rollout_fragment_length > 0) return c.rollout_fragment_length;
   const int64_t per_env = t.count_steps_by == StepCount::kEnvSteps

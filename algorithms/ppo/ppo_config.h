@@ -54,6 +54,10 @@ void declare_ppo_keys(config::Schema& schema, const std::string& section, const 
                       const std::string& hidden_help);
 // Steps per environment per iteration: ppo.rollout_fragment_length, or RLlib's "auto",
 // train_batch_size / environments (counted as train.count_steps_by), at least 1.
+// SECTION.vf_normalize: the critic learns value targets standardised by their running
+// moments (algorithms/common/value_normalizer.h). Not an RLlib key; mappo turns it on.
+void declare_vf_normalize_key(config::Schema& schema, const std::string& section, bool default_on);
+
 int ppo_fragment_length(const PpoConfig& config, const TrainSettings& train, int fleet_size);
 
 PpoConfig ppo_config_from(const config::Config& config, const std::string& section);
