@@ -98,4 +98,9 @@ void Rollout::compute_gae(double gamma, double lambda) {
 
 void Rollout::standardize_advantages() { uavmarl::standardize_advantages(advantages_); }
 
+void Rollout::normalize_observations(const ObsNormalizer& norm) {
+  nn::MatrixMap<float> obs(obs_.data(), obs_size_, samples_);
+  norm.apply(obs, obs);
+}
+
 }  // namespace uavmarl

@@ -21,6 +21,7 @@
 #include <span>
 #include <vector>
 
+#include "algorithms/common/obs_normalizer.h"
 #include "algorithms/common/policy_value_net.h"
 #include "algorithms/common/rollout_model.h"
 #include "algorithms/common/value_normalizer.h"
@@ -51,6 +52,9 @@ class Rollout {
   void compute_gae(double gamma, double lambda);
   // (A - mean) / max(1e-4, std) over the batch (PPO).
   void standardize_advantages();
+  // The stored observations, in place, by NORM's frozen scale (observation normalisation:
+  // the batch then holds what the network saw while sampling).
+  void normalize_observations(const ObsNormalizer& norm);
 
   int agents() const { return agents_; }
   int fragment() const { return fragment_; }

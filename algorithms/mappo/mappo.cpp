@@ -13,6 +13,7 @@ void declare_mappo_keys(config::Schema& schema) {
                    "Hidden layer sizes of actor and critic, comma-separated (the critic's "
                    "input is the observation and the global state)");
   declare_vf_normalize_key(schema, "mappo", true);
+  declare_obs_normalize_key(schema, "mappo");
 }
 
 void register_mappo(Registry& registry) {
@@ -26,6 +27,7 @@ void register_mappo(Registry& registry) {
          variant.section = "mappo";
          variant.centralised_critic = true;
          variant.vf_normalize = c.config.get_bool("mappo.vf_normalize");
+         variant.obs_normalize = c.config.get_bool("mappo.obs_normalize");
          return std::make_unique<Ppo>(c, variant);
        },
        {}});

@@ -96,6 +96,12 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
     value_norm_.emplace();
     normalized_targets_.resize(static_cast<size_t>(samples));
   }
+  if (variant.obs_normalize) {
+    obs_norm_ = std::make_shared<ObsNormalizer>(obs_size_);
+    net_model_ = std::make_unique<FeedForwardModel>(*net_);
+    normalizing_model_ =
+        std::make_unique<NormalizingModel>(*net_model_, *obs_norm_, rollout_.agents());
+  }
   envs_.reset();
 }
 
@@ -108,7 +114,16 @@ std::vector<std::string> Ppo::scalar_names() const {
 
 IterationStats Ppo::train_iteration() {
   IterationStats stats;
-  rollout_.collect(envs_, *net_, rng_, stats, value_norm_ ? &*value_norm_ : nullptr);
+  const ValueNormalizer* value_norm = value_norm_ ? &*value_norm_ : nullptr;
+  if (obs_norm_) {
+    // Sampled and learned under one frozen scale; the batch's raw observations join the
+    // moments, and the next iteration's scale is frozen after learning.
+    rollout_.collect(envs_, *normalizing_model_, rng_, stats, value_norm);
+    obs_norm_->update(rollout_.observations());
+    rollout_.normalize_observations(*obs_norm_);
+  } else {
+    rollout_.collect(envs_, *net_, rng_, stats, value_norm);
+  }
   rollout_.compute_gae(config_.gamma, config_.lambda);
   const BatchStats batch =
       batch_stats(rollout_.values(), rollout_.value_targets(), rollout_.advantages());
@@ -118,6 +133,7 @@ IterationStats Ppo::train_iteration() {
     value_norm_->normalize(rollout_.value_targets(), normalized_targets_);
   }
   learn(stats, batch);
+  if (obs_norm_) obs_norm_->freeze();
   return stats;
 }
 
@@ -198,6 +214,13 @@ void Ppo::save(h5::Location group) const {
     h5::write_double_attr(group, "value_norm_mean", norm.mean);
     h5::write_double_attr(group, "value_norm_m2", norm.m2);
   }
+  if (obs_norm_) {
+    const ObsNormalizer::State norm = obs_norm_->state();
+    h5::write_double_attr(group, "obs_norm_count", norm.count);
+    const std::vector<hsize_t> dims = {norm.mean.size()};
+    h5::write_array(group, "obs_norm_mean", std::span<const double>(norm.mean), dims);
+    h5::write_array(group, "obs_norm_m2", std::span<const double>(norm.m2), dims);
+  }
 }
 
 void Ppo::load(h5::Location group) {
@@ -212,6 +235,11 @@ void Ppo::load(h5::Location group) {
                             h5::read_double_attr(group, "value_norm_mean"),
                             h5::read_double_attr(group, "value_norm_m2")});
   }
+  if (obs_norm_) {
+    obs_norm_->set_state({h5::read_double_attr(group, "obs_norm_count"),
+                          h5::read_array<double>(group, "obs_norm_mean").data,
+                          h5::read_array<double>(group, "obs_norm_m2").data});
+  }
 }
 
 void Ppo::save_sampler(h5::Location group) const {
@@ -223,7 +251,11 @@ void Ppo::load_sampler(h5::Location group) {
 }
 
 std::unique_ptr<Policy> Ppo::make_policy(bool stochastic) const {
-  return std::make_unique<NetPolicy>(net_->share_parameters(), stochastic, kPolicyStream);
+  // The policy keeps its own copy of the normaliser: training goes on changing this one.
+  std::shared_ptr<const ObsNormalizer> norm;
+  if (obs_norm_) norm = std::make_shared<const ObsNormalizer>(*obs_norm_);
+  return std::make_unique<NetPolicy>(net_->share_parameters(), stochastic, kPolicyStream,
+                                     std::move(norm));
 }
 
 void register_ppo(Registry& registry) {
@@ -236,10 +268,12 @@ void register_ppo(Registry& registry) {
          // Off by default (RLlib has no value normalisation); mappo's is on. An ablation
          // row of the README tests it on ppo alone.
          declare_vf_normalize_key(schema, "ppo", false);
+         declare_obs_normalize_key(schema, "ppo");
        },
        [](const TrainContext& c) {
          PpoVariant variant;
          variant.vf_normalize = c.config.get_bool("ppo.vf_normalize");
+         variant.obs_normalize = c.config.get_bool("ppo.obs_normalize");
          return std::make_unique<Ppo>(c, variant);
        },
        {}});
@@ -253,10 +287,12 @@ void register_ppo(Registry& registry) {
                                              "Hidden layer sizes of the trunk shared by actor "
                                              "and critic, comma-separated");
                             declare_vf_normalize_key(schema, "ppo_large", false);
+                            declare_obs_normalize_key(schema, "ppo_large");
                           },
                           [](const TrainContext& c) {
                             PpoVariant variant{"ppo_large", true};
                             variant.vf_normalize = c.config.get_bool("ppo_large.vf_normalize");
+                            variant.obs_normalize = c.config.get_bool("ppo_large.obs_normalize");
                             return std::make_unique<Ppo>(c, variant);
                           },
                           {}});

@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "algorithms/common/batch_stats.h"
+#include "algorithms/common/normalizing_model.h"
+#include "algorithms/common/obs_normalizer.h"
 #include "algorithms/common/policy_value_net.h"
 #include "algorithms/common/rollout.h"
 #include "algorithms/common/value_normalizer.h"
@@ -41,6 +43,7 @@ struct PpoVariant {
   bool shared_trunk = false;
   bool centralised_critic = false;  // the critic reads [observation ; global state] (mappo)
   bool vf_normalize = false;        // the critic learns normalised value targets (mappo)
+  bool obs_normalize = false;       // the network reads normalised observations
 };
 
 class Ppo final : public Algorithm {
@@ -84,6 +87,12 @@ class Ppo final : public Algorithm {
   // normalised by them (what the critic regresses on).
   std::optional<ValueNormalizer> value_norm_;
   std::vector<float> normalized_targets_;
+
+  // obs_normalize: the observations' running moments, and the model that samples through
+  // their frozen scale.
+  std::shared_ptr<ObsNormalizer> obs_norm_;
+  std::unique_ptr<FeedForwardModel> net_model_;
+  std::unique_ptr<NormalizingModel> normalizing_model_;
 };
 
 void register_ppo(class Registry& registry);

@@ -112,6 +112,13 @@ void declare_vf_normalize_key(config::Schema& schema, const std::string& section
                               "PopArt-free)"));
 }
 
+void declare_obs_normalize_key(config::Schema& schema, const std::string& section) {
+  schema.add(config::bool_key(section + ".obs_normalize", false,
+                              "Standardise every observation feature by its running mean and "
+                              "variance, clipped to [-10, 10], updated after each iteration "
+                              "(RLlib's MeanStdFilter); checkpoints keep the moments"));
+}
+
 int ppo_fragment_length(const PpoConfig& c, const TrainSettings& t, int fleet_size) {
   if (c.rollout_fragment_length > 0) return c.rollout_fragment_length;
   const int64_t per_env = t.count_steps_by == StepCount::kEnvSteps

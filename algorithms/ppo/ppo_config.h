@@ -58,6 +58,11 @@ void declare_ppo_keys(config::Schema& schema, const std::string& section, const 
 // moments (algorithms/common/value_normalizer.h). Not an RLlib key; mappo turns it on.
 void declare_vf_normalize_key(config::Schema& schema, const std::string& section, bool default_on);
 
+// SECTION.obs_normalize: the network reads observations standardised by their running
+// moments and clipped (algorithms/common/obs_normalizer.h; RLlib's MeanStdFilter), off by
+// default as in RLlib.
+void declare_obs_normalize_key(config::Schema& schema, const std::string& section);
+
 int ppo_fragment_length(const PpoConfig& config, const TrainSettings& train, int fleet_size);
 
 PpoConfig ppo_config_from(const config::Config& config, const std::string& section);

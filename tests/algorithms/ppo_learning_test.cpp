@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/io/array.h"
 #include "core/io/attribute.h"
 #include "core/io/file.h"
 #include "core/io/group.h"
@@ -106,6 +107,48 @@ TEST(PpoTraining, VfNormalizeKeepsRunningMomentsOnlyWhenOn) {
             4000.0 * 2);  // agent steps: 2 UAVs
   EXPECT_NE(summary(dir.file("n_false.h5"), "episode_return_mean"),
             summary(dir.file("n_true.h5"), "episode_return_mean"));
+}
+
+// With ppo.obs_normalize the network only ever sees standardised observations, so the
+// learned policy plays well only if evaluation acts through the same frozen scale: it must
+// beat random by PPO's own margins.
+TEST(PpoLearning, WithObservationNormalisationBeatsRandomClearly) {
+  test::ScratchDir dir;
+  const test::VersusRandom v = test::train_versus_random(
+      dir, kTinyPpo + " --ppo.obs_normalize --train.env_steps 120000");
+  EXPECT_GT(v.learned_return, v.random_return + 300.0)
+      << v.learned_return << " vs " << v.random_return;
+  EXPECT_GT(v.learned_success, v.random_success + 0.5)
+      << v.learned_success << " vs " << v.random_success;
+}
+
+// ppo.obs_normalize: the checkpoint keeps the observations' moments (one per feature, over
+// every UAV step sampled), and `eval --checkpoint` acts through them: it repeats the run's
+// own final evaluation exactly. Two threads give the same curve bits as one.
+TEST(PpoTraining, ObsNormalizeKeepsMomentsThatEvaluationActsThrough) {
+  test::ScratchDir dir;
+  for (const char* threads : {"1", "2"}) {
+    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
+                                         " --train.env_steps 8000 --episodes 20 "
+                                         "--ppo.obs_normalize --threads " +
+                                         threads + " --out t" + threads + ".h5",
+                                     dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  test::expect_same_curve_bits(dir, 4);
+  auto file = h5::File::open_read_only(dir.file("t1.h5"));
+  const auto checkpoint = h5::open_group(file, "train/checkpoint");
+  EXPECT_EQ(h5::read_double_attr(checkpoint, "obs_norm_count"), 8000.0 * 2);
+  const auto mean = h5::read_array<double>(checkpoint, "obs_norm_mean");
+  ASSERT_EQ(mean.dims.size(), 1u);
+  EXPECT_EQ(mean.dims[0], h5::read_array<double>(checkpoint, "obs_norm_m2").dims[0]);
+  EXPECT_GT(mean.dims[0], 20u);  // one per observation feature
+  const auto again = test::run_uavmarl(
+      "eval --checkpoint t1.h5 " + kTinyWorld + " --episodes 20 --seed 5 --quiet --out again.h5",
+      dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"),
+            summary(dir.file("t1.h5"), "episode_return_mean"));
 }
 
 }  // namespace
