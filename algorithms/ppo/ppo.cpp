@@ -281,12 +281,16 @@ void register_ppo(Registry& registry) {
                           "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
                           "ppo_large",
                           [](config::Schema& schema) {
-                            PpoConfig defaults = rllib_ppo_defaults();
+                            // ppo's working defaults on the shared trunk, the critic's
+                            // targets normalised so that the value loss at weight 1 does
+                            // not swamp the policy's gradient in the trunk (README, "Why
+                            // PPO stalled").
+                            PpoConfig defaults;
                             defaults.hidden = {512, 512, 256};
                             declare_ppo_keys(schema, "ppo_large", defaults,
                                              "Hidden layer sizes of the trunk shared by actor "
                                              "and critic, comma-separated");
-                            declare_vf_normalize_key(schema, "ppo_large", false);
+                            declare_vf_normalize_key(schema, "ppo_large", true);
                             declare_obs_normalize_key(schema, "ppo_large");
                           },
                           [](const TrainContext& c) {

@@ -14,7 +14,8 @@
 //              mappo.h): it reads [observation ; global state], the actor the observation
 //              alone; value targets optionally normalised (value_normalizer.h), keys mappo.*.
 // ppo-large has its own section rather than reusing ppo.* so that a key means one thing
-// in a stored configuration; its keys keep RLlib's values (ppo_config.h).
+// in a stored configuration; its defaults are ppo's with its own trunk and value-target
+// normalisation on (register_ppo).
 #pragma once
 
 #include <memory>

@@ -31,22 +31,33 @@ TEST(BuiltinAlgorithms, AreRegisteredAndListed) {
     EXPECT_NE(list.output.find(line), std::string::npos) << line << "\n" << list.output;
 }
 
-TEST(BuiltinAlgorithms, PpoLargeKeepsRllibsDefaultsWithItsOwnTrunk) {
+TEST(BuiltinAlgorithms, PpoLargeTakesPposDefaultsWithItsOwnTrunkAndValueNormalisation) {
   const config::Config config = builtin_defaults();
   const PpoConfig ppo = ppo_config_from(config, "ppo");
   const PpoConfig large = ppo_config_from(config, "ppo_large");
   EXPECT_EQ(ppo.hidden, (std::vector<int>{256, 256}));
   EXPECT_EQ(large.hidden, (std::vector<int>{512, 512, 256}));
-  EXPECT_EQ(large.lr, 5e-5);
-  EXPECT_EQ(large.train_batch_size, 4000);
-  EXPECT_EQ(large.minibatch_size, 128);
-  EXPECT_EQ(large.num_epochs, 30);
-  EXPECT_EQ(large.clip_param, 0.3);
-  EXPECT_EQ(large.vf_clip_param, 10.0);
-  EXPECT_EQ(large.vf_loss_coeff, 1.0);
-  EXPECT_EQ(large.kl_coeff, 0.2);
-  EXPECT_EQ(large.lambda, 1.0);
-  EXPECT_EQ(large.entropy_coeff, 0.0);
+  EXPECT_EQ(large.lr, ppo.lr);
+  EXPECT_EQ(large.train_batch_size, ppo.train_batch_size);
+  EXPECT_EQ(large.minibatch_size, ppo.minibatch_size);
+  EXPECT_EQ(large.num_epochs, ppo.num_epochs);
+  EXPECT_EQ(large.clip_param, ppo.clip_param);
+  EXPECT_EQ(large.vf_clip_param, ppo.vf_clip_param);
+  EXPECT_EQ(large.vf_loss_coeff, ppo.vf_loss_coeff);
+  EXPECT_EQ(large.lambda, ppo.lambda);
+  EXPECT_EQ(large.entropy_coeff, ppo.entropy_coeff);
+  EXPECT_TRUE(config.get_bool("ppo_large.vf_normalize"));
+  EXPECT_FALSE(config.get_bool("ppo.vf_normalize"));
+  // The preset restores RLlib's values, value normalisation off.
+  config::Config preset = builtin_defaults();
+  config::apply_preset(preset, "rllib-defaults");
+  const PpoConfig literal = ppo_config_from(preset, "ppo_large");
+  const PpoConfig rllib = rllib_ppo_defaults();
+  EXPECT_EQ(literal.lr, rllib.lr);
+  EXPECT_EQ(literal.num_epochs, rllib.num_epochs);
+  EXPECT_EQ(literal.minibatch_size, rllib.minibatch_size);
+  EXPECT_EQ(literal.vf_clip_param, rllib.vf_clip_param);
+  EXPECT_FALSE(preset.get_bool("ppo_large.vf_normalize"));
 }
 
 TEST(BuiltinAlgorithms, PpoDepartsFromRllibWhereTheAblationSaid) {

@@ -4,12 +4,12 @@
 // the file.
 //
 // Settings: PPO's learning-test settings (ppo_learning_test.cpp: lr 1e-3, a 64-64
-// network, 8 epochs, batches of 2000 steps, 4 workers) under ppo_large.*, plus
-// vf_loss_coeff 0.01, as RLlib's own CartPole example with shared layers: RLlib warns
-// that vf_loss_coeff must be tuned when the layers are shared. With returns in the
-// hundreds the value error at weight 1.0 pulls the trunk's features away from the
-// policy: seeds 1-7 then reach 0-100% success after 200,000 steps, against 96-100%
-// after 120,000 steps at 0.01.
+// network, 8 epochs, batches of 2000 steps, 4 workers) under ppo_large.*, on ppo-large's
+// defaults, which normalise the critic's targets (ppo_large.vf_normalize): RLlib warns
+// that vf_loss_coeff must be tuned when the layers are shared, because with returns in
+// the hundreds the value error at weight 1.0 pulls the trunk's features away from the
+// policy (without normalisation, seeds 1-7 reached 0-100% success after 200,000 steps).
+// Normalised targets keep the error near 1, so the weight stays 1.0 (seeds 5 and 6: 100%).
 #include <gtest/gtest.h>
 
 #include "core/io/table_io.h"
@@ -20,7 +20,7 @@ namespace {
 
 const std::string kTinyPpoLarge =
     "--algo ppo-large --ppo_large.lr 1e-3 --ppo_large.hidden 64,64 --ppo_large.num_epochs 8 "
-    "--ppo_large.train_batch_size 2000 --ppo_large.vf_loss_coeff 0.01 --train.workers 4";
+    "--ppo_large.train_batch_size 2000 --train.workers 4";
 
 TEST(PpoLargeLearning, BeatsRandomClearlyOnTheTinyWorld) {
   test::ScratchDir dir;
