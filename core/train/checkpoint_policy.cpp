@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/config/ini_source.h"
+#include "core/env/env_keys.h"
 #include "core/error.h"
 #include "core/io/attribute.h"
 #include "core/io/file.h"
@@ -42,9 +43,15 @@ LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& regist
   try {
     loaded.trained->load(h5::open_group(file, "train/checkpoint"));
   } catch (const UsageError& e) {
+    // Say what it was trained on: most often the fleet size (or an obs.* key) differs.
+    const EnvConfig trained = env_config_from(stored);
     throw UsageError("--checkpoint: '" + path + "' does not fit this configuration (" +
                      std::to_string(env.fleet_size) + " UAVs, observations of " +
-                     std::to_string(Env::observation_size(env)) + " values): " + e.what());
+                     std::to_string(Env::observation_size(env)) + " values; it was trained with " +
+                     std::to_string(trained.fleet_size) + " UAVs and observations of " +
+                     std::to_string(Env::observation_size(trained)) +
+                     " values: pass the environment keys it was trained with, e.g. --fleet " +
+                     std::to_string(trained.fleet_size) + "): " + e.what());
   } catch (const RunError& e) {
     throw UsageError("--checkpoint: '" + path + "' is damaged or incomplete: " + e.what());
   }

@@ -65,6 +65,9 @@ TEST(PpoLearning, BeatsRandomClearlyOnTheTinyWorld) {
       "eval --checkpoint ppo.h5 " + kTinyWorld + " --fleet 3 --quiet --out x.h5", dir.path());
   EXPECT_EQ(other_fleet.exit_code, 2);
   EXPECT_NE(other_fleet.output.find("actor/0/weight"), std::string::npos) << other_fleet.output;
+  EXPECT_NE(other_fleet.output.find("it was trained with 2 UAVs"), std::string::npos)
+      << other_fleet.output;  // and says how to fit it
+  EXPECT_NE(other_fleet.output.find("--fleet 2"), std::string::npos) << other_fleet.output;
   const auto not_trained =
       test::run_uavmarl("eval --checkpoint random.h5 --quiet --out y.h5", dir.path());
   EXPECT_EQ(not_trained.exit_code, 2);
