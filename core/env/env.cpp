@@ -36,7 +36,10 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
   stayed_.resize(fleet_size_);
   sort_keys_.resize(std::max(fleet_size_, config_.max_active));  // others or pending tasks
   obs_context_.pending.resize(config_.max_active);
-  obs_context_.depot_has_pending.resize(scenario_->depots().size());
+  obs_context_.best_by_depot.resize(scenario_->depots().size());
+  obs_context_.pending_depot_cells.resize(scenario_->depots().size());
+  obs_context_.pending_depot_keys.resize(scenario_->depots().size());
+  obs_context_.held_index.resize(fleet_size_);
   rank_keys_.resize(std::max(fleet_size_ + 8, 32));  // padded blocks of 8, 16 or 32
   ranks_.resize(std::max(fleet_size_ + 8, 32));
   const int64_t w = scenario_->width(), h = scenario_->height();

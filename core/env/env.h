@@ -215,9 +215,17 @@ class Env {
     float offset_x = 0, offset_y = 0;  // multipliers of dx, dy (obs.offsets)
     float active_fraction = 0, pending_fraction = 0, mission_progress = 0;
     int pending_count = 0;
-    std::vector<PendingView> pending;        // capacity max_active
-    std::vector<uint8_t> depot_has_pending;  // per depot (obs.depot_flag), sized once
+    std::vector<PendingView> pending;  // capacity max_active
+    // Per depot, the smallest tie key of its pending tasks (kNoPending when none): the
+    // nearest pending task of a UAV is the best of these after the depots' distances, as
+    // every task of a depot starts from the same cell. Sized once.
+    std::vector<uint64_t> best_by_depot;
+    int pending_depots = 0;                 // depots with a pending task, listed below
+    std::vector<Cell> pending_depot_cells;  // sized once (depots)
+    std::vector<uint64_t> pending_depot_keys;
+    std::vector<int> held_index;  // per UAV, the index of its task in state_.tasks, or -1
   };
+  static constexpr uint64_t kNoPending = ~uint64_t{0};
   void gather_observation_context() const;
   void write_observation_in_context(int uav, float* out) const;
 

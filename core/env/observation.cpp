@@ -44,22 +44,40 @@ void Env::gather_observation_context() const {
   c.offset_x = in_steps ? 1.0f : c.inv_w;
   c.offset_y = in_steps ? 1.0f : c.inv_h;
   c.pending_count = 0;
-  if (config_.obs_depot_flag) std::fill(c.depot_has_pending.begin(), c.depot_has_pending.end(), 0);
-  for (int index = 0; index < static_cast<int>(state_.tasks.size()); ++index) {
+  std::fill(c.best_by_depot.begin(), c.best_by_depot.end(), kNoPending);
+  std::fill(c.held_index.begin(), c.held_index.end(), -1);
+  const int step = state_.step;
+  const float inv_standard = c.inv_standard;
+  const int active = static_cast<int>(state_.tasks.size());
+  for (int index = 0; index < active; ++index) {
     const Task& task = state_.tasks[index];
-    if (task.holder >= 0) continue;
-    if (config_.obs_depot_flag) c.depot_has_pending[task.source_depot] = 1;
+    if (task.holder >= 0) {
+      // The holder's task, found by id as Env::find_task does (a UAV whose task_id names
+      // another task falls back to the search below).
+      if (task.holder < fleet_size_ && state_.uavs[task.holder].task_id == task.id) {
+        c.held_index[task.holder] = index;
+      }
+      continue;
+    }
     PendingView& view = c.pending[c.pending_count++];
     view.source = scenario_->depot_cell(task.source_depot);
     view.target = scenario_->clinic_cell(task.target_clinic);
     view.urgency = task.urgency;
-    view.remaining = static_cast<float>(task.deadline_step - state_.step) * c.inv_standard;
+    view.remaining = static_cast<float>(task.deadline_step - step) * inv_standard;
     // Ties after distance: urgency, deadline, then index (creation order, as the id).
     view.tie_key = (static_cast<uint64_t>(task.urgency) << 40) |
                    (static_cast<uint64_t>(task.deadline_step) << 16) |
                    static_cast<uint64_t>(c.pending_count - 1);
+    uint64_t& best = c.best_by_depot[task.source_depot];
+    best = std::min(best, view.tie_key);
   }
-  const int active = static_cast<int>(state_.tasks.size());
+  c.pending_depots = 0;
+  for (int d = 0; d < static_cast<int>(c.best_by_depot.size()); ++d) {
+    if (c.best_by_depot[d] == kNoPending) continue;
+    c.pending_depot_cells[c.pending_depots] = scenario_->depot_cell(d);
+    c.pending_depot_keys[c.pending_depots] = c.best_by_depot[d];
+    ++c.pending_depots;
+  }
   c.active_fraction = static_cast<float>(active) / static_cast<float>(config_.max_active);
   c.pending_fraction =
       active > 0 ? static_cast<float>(c.pending_count) / static_cast<float>(active) : 0.0f;
@@ -82,57 +100,63 @@ void Env::write_observation(int i, float* out) const {
 
 void Env::write_observation_in_context(int i, float* out) const {
   const ObservationContext& c = obs_context_;
+  // Locals, not the context's fields: the stores through `out` (floats) could alias those,
+  // and the compiler would reload them after every store.
+  const float inv_w = c.inv_w, inv_h = c.inv_h;
+  const float offset_x = c.offset_x, offset_y = c.offset_y;
+  const float inv_max_steps = c.inv_max_steps, inv_standard = c.inv_standard;
+  const int step = state_.step;
+  const int n = fleet_size_;
   const Uav& self = state_.uavs[i];
   const Cell at = self.cell;
-  auto put_offset = [&](Cell to, float* slot) {
-    slot[0] = static_cast<float>(to.x - at.x) * c.offset_x;
-    slot[1] = static_cast<float>(to.y - at.y) * c.offset_y;
+  auto put_offset = [at, offset_x, offset_y](Cell to, float* slot) {
+    slot[0] = static_cast<float>(to.x - at.x) * offset_x;
+    slot[1] = static_cast<float>(to.y - at.y) * offset_y;
   };
 
   // 1. Own state.
-  out[0] = static_cast<float>(at.x) * c.inv_w;
-  out[1] = static_cast<float>(at.y) * c.inv_h;
+  out[0] = static_cast<float>(at.x) * inv_w;
+  out[1] = static_cast<float>(at.y) * inv_h;
   out[2] = static_cast<float>(self.payload) / static_cast<float>(config_.payload_max);
   out[3] = self.task_id >= 0 ? 1.0f : 0.0f;
   out[4] = static_cast<float>(self.battery_wh / config_.battery_wh);
   out += 5;
 
-  // 2. Others, by last-known distance, then id. Each lands at its rank among the keys
-  // (unique: the id is in the low bits), counted without branches; a large fleet sorts,
-  // since counting is quadratic.
-  const Sighting* seen = &state_.known[i * fleet_size_];
+  // 2. Others, by last-known distance, then id.
+  const Sighting* seen = &state_.known[static_cast<size_t>(i) * n];
   auto put_other = [&](int j, float* slot) {
     put_offset(seen[j].cell, slot);
-    slot[2] = static_cast<float>(state_.step - seen[j].step) * c.inv_max_steps;
+    slot[2] = static_cast<float>(step - seen[j].step) * inv_max_steps;
   };
-  const int others = fleet_size_ - 1;
-  if (others <= kRankSortMax && rank_keys_fit_) {
-    // Keys (squared distance, then id) are unique; each UAV lands at its rank, counted
-    // branch-free over a padded block so the compiler vectorises it.
+  const int others = n - 1;
+  if (n <= kRankSortMax && rank_keys_fit_) {
+    // Keys (squared distance, then id) are unique; each UAV lands at its rank among them,
+    // counted branch-free over a padded block so that the compiler vectorises it. The UAV
+    // itself takes the largest key, so it ranks last, at the slot just past the others,
+    // which the next block overwrites: no skip in the loops.
     uint32_t* keys = rank_keys_.data();
     int32_t* ranks = ranks_.data();
-    const int padded = (others + 7) & ~7;
-    int k = 0;
-    for (int j = 0; j < fleet_size_; ++j) {
-      if (j == i) continue;
+    const int padded = (n + 7) & ~7;
+    for (int j = 0; j < n; ++j) {
       const int dx = seen[j].cell.x - at.x;
       const int dy = seen[j].cell.y - at.y;
-      keys[k++] =
+      keys[j] =
           (static_cast<uint32_t>(dx * dx + dy * dy) << kRankIdBits) | static_cast<uint32_t>(j);
     }
-    for (; k < padded; ++k) keys[k] = ~uint32_t{0};
+    keys[i] = ~uint32_t{0};
+    for (int k = n; k < padded; ++k) keys[k] = ~uint32_t{0};
     if (padded <= 8) {
-      rank_keys<8>(keys, others, ranks);
+      rank_keys<8>(keys, n, ranks);
     } else if (padded <= 16) {
-      rank_keys<16>(keys, others, ranks);
+      rank_keys<16>(keys, n, ranks);
     } else {
-      rank_keys<kRankSortMax>(keys, others, ranks);
+      rank_keys<kRankSortMax>(keys, n, ranks);
     }
-    for (int a = 0; a < others; ++a) put_other(keys[a] & kRankIdMask, out + 3 * ranks[a]);
+    for (int j = 0; j < n; ++j) put_other(j, out + 3 * ranks[j]);
   } else {
     uint64_t* keys = sort_keys_.data();
     int k = 0;
-    for (int j = 0; j < fleet_size_; ++j) {
+    for (int j = 0; j < n; ++j) {
       if (j == i) continue;
       const int64_t dx = seen[j].cell.x - at.x;
       const int64_t dy = seen[j].cell.y - at.y;
@@ -144,36 +168,45 @@ void Env::write_observation_in_context(int i, float* out) const {
   out += 3 * others;
 
   // 3. The k nearest pending tasks: Manhattan to the source, then the tie key.
-  uint64_t* keys = sort_keys_.data();
-  for (int p = 0; p < c.pending_count; ++p) {
-    const auto distance = static_cast<uint64_t>(manhattan(at, c.pending[p].source));
-    keys[p] = (distance << 44) | c.pending[p].tie_key;
-  }
   const int shown = std::min(c.pending_count, config_.obs_pending_tasks);
-  if (shown == 1) {  // the default: one minimum, no sort
-    std::iter_swap(keys, std::min_element(keys, keys + c.pending_count));
-  } else {
+  auto put_pending = [&](const PendingView& task, float* slot) {
+    slot[0] = 1.0f;
+    put_offset(task.source, slot + 1);
+    put_offset(task.target, slot + 3);
+    write_urgency(task.urgency, slot + 5);
+    slot[8] = task.remaining;
+  };
+  if (shown == 1) {
+    // The default: the best of the depots' best tasks, no pass over every task.
+    uint64_t best = kNoPending;
+    for (int d = 0; d < c.pending_depots; ++d) {
+      const auto distance = static_cast<uint64_t>(manhattan(at, c.pending_depot_cells[d]));
+      best = std::min(best, (distance << 44) | c.pending_depot_keys[d]);
+    }
+    put_pending(c.pending[best & 0xFFFF], out);
+  } else if (shown > 1) {
+    uint64_t* keys = sort_keys_.data();
+    for (int p = 0; p < c.pending_count; ++p) {
+      const auto distance = static_cast<uint64_t>(manhattan(at, c.pending[p].source));
+      keys[p] = (distance << 44) | c.pending[p].tie_key;
+    }
     std::sort(keys, keys + c.pending_count);
+    for (int k = 0; k < shown; ++k) put_pending(c.pending[keys[k] & 0xFFFF], out + 9 * k);
   }
-  for (int k = 0; k < shown; ++k) {
-    const PendingView& task = c.pending[keys[k] & 0xFFFF];
-    out[0] = 1.0f;
-    put_offset(task.source, out + 1);
-    put_offset(task.target, out + 3);
-    write_urgency(task.urgency, out + 5);
-    out[8] = task.remaining;
-    out += 9;
-  }
+  out += 9 * shown;
   const int missing = (config_.obs_pending_tasks - shown) * 9;
   std::fill(out, out + missing, 0.0f);
   out += missing;
 
   // 4. Held task.
-  if (const Task* task = self.task_id >= 0 ? find_task(self.task_id) : nullptr) {
-    put_offset(scenario_->clinic_cell(task->target_clinic), out);
-    out[2] =
-        static_cast<float>(task->deadline_step - state_.step) * c.inv_standard;  // < 0 when late
-    write_urgency(task->urgency, out + 3);
+  const Task* held = nullptr;
+  if (self.task_id >= 0) {
+    held = c.held_index[i] >= 0 ? &state_.tasks[c.held_index[i]] : find_task(self.task_id);
+  }
+  if (held != nullptr) {
+    put_offset(scenario_->clinic_cell(held->target_clinic), out);
+    out[2] = static_cast<float>(held->deadline_step - step) * inv_standard;  // < 0 when late
+    write_urgency(held->urgency, out + 3);
   } else {
     std::fill(out, out + 6, 0.0f);
   }
@@ -188,10 +221,10 @@ void Env::write_observation_in_context(int i, float* out) const {
   // 7. Global.
   out[0] = c.active_fraction;
   out[1] = c.pending_fraction;
-  out[2] = static_cast<float>(state_.step) * c.inv_max_steps;
+  out[2] = static_cast<float>(step) * inv_max_steps;
   out += 3;
   if (config_.obs_mission_progress) *out++ = c.mission_progress;
-  if (config_.obs_depot_flag) *out++ = c.depot_has_pending[nearest_depot] ? 1.0f : 0.0f;
+  if (config_.obs_depot_flag) *out++ = c.best_by_depot[nearest_depot] != kNoPending ? 1.0f : 0.0f;
 }
 
 }  // namespace uavmarl
