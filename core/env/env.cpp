@@ -25,6 +25,7 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
   state_.restock_open.resize(clinics);
   waiting_patients_.resize(clinics);
   pending_by_depot_.resize(scenario_->depots().size());
+  pending_depot_cells_.resize(scenario_->depots().size());
   state_.known.resize(static_cast<size_t>(fleet_size_) * fleet_size_);
   rewards_.resize(fleet_size_);
   step_rows_.resize(static_cast<size_t>(fleet_size_) * kRewardRowCount);
@@ -174,14 +175,6 @@ StepResult Env::check_end() {
   }
   result.truncated = !result.terminated && state_.step >= config_.max_steps;
   return result;
-}
-
-void Env::set_grounded_if_empty(Uav& uav) {
-  // Grounded for good once the battery cannot pay for a move. Repeated subtraction of
-  // 0.8 Wh drifts by ulps, so "cannot pay" allows for that: 500 Wh pays exactly 625 moves.
-  const double tolerance_wh = 1e-9 * config_.battery_wh;
-  if (uav.battery_wh < tolerance_wh) uav.battery_wh = 0.0;
-  if (uav.battery_wh < config_.move_wh - tolerance_wh) uav.grounded = true;
 }
 
 }  // namespace uavmarl

@@ -196,8 +196,24 @@ class Env {
   int create_task(int clinic, Urgency urgency, bool restock);
   void remove_task(int index);
   void penalise_violation(const Task& task, int holder);
-  void set_grounded_if_empty(Uav& uav);
-  int nearest_pending_source_distance(Cell from) const;
+  // Inline: called for every UAV in the moves, service and rewards of every step.
+  void set_grounded_if_empty(Uav& uav) const {
+    // Grounded for good once the battery cannot pay for a move. Repeated subtraction of
+    // 0.8 Wh drifts by ulps, so "cannot pay" allows for that: 500 Wh pays exactly 625 moves.
+    const double tolerance_wh = 1e-9 * config_.battery_wh;
+    if (uav.battery_wh < tolerance_wh) uav.battery_wh = 0.0;
+    if (uav.battery_wh < config_.move_wh - tolerance_wh) uav.grounded = true;
+  }
+  // Manhattan cells to the nearest depot with a pending task (as last counted by
+  // count_pending_by_depot), or -1 when none.
+  int nearest_pending_source_distance(Cell from) const {
+    int best = -1;
+    for (int k = 0; k < pending_depot_count_; ++k) {
+      const int distance = manhattan(from, pending_depot_cells_[k]);
+      if (best < 0 || distance < best) best = distance;
+    }
+    return best;
+  }
   void count_pending_by_depot();
   bool feasible_on_time(const Task& task) const;
   Urgency draw_urgency();
@@ -239,6 +255,8 @@ class Env {
   // copy it whole. Its tasks keep a capacity of max_active.
   EnvState state_;
   std::vector<int> pending_by_depot_;
+  std::vector<Cell> pending_depot_cells_;  // the depots with a pending task, by index
+  int pending_depot_count_ = 0;
   std::vector<double> rewards_;           // this step, per UAV
   std::vector<double> step_rows_;         // this step, per UAV and reward row
   std::vector<double> potential_before_;  // Phi_i at the start of this step (potential shaping)

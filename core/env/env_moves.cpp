@@ -20,16 +20,11 @@ void Env::count_pending_by_depot() {
   for (const Task& task : state_.tasks) {
     if (task.holder < 0) ++pending_by_depot_[task.source_depot];
   }
-}
-
-int Env::nearest_pending_source_distance(Cell from) const {
-  int best = -1;
+  pending_depot_count_ = 0;
   for (int d = 0; d < static_cast<int>(pending_by_depot_.size()); ++d) {
-    if (pending_by_depot_[d] == 0) continue;
-    const int distance = manhattan(from, scenario_->depot_cell(d));
-    if (best < 0 || distance < best) best = distance;
+    if (pending_by_depot_[d] > 0)
+      pending_depot_cells_[pending_depot_count_++] = scenario_->depot_cell(d);
   }
-  return best;
 }
 
 void Env::move_uavs(std::span<const int8_t> actions) {
