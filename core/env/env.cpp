@@ -25,6 +25,7 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
   state_.restock_open.resize(clinics);
   waiting_patients_.resize(clinics);
   pending_by_depot_.resize(scenario_->depots().size());
+  pending_depot_cells_.resize(scenario_->depots().size());
   state_.known.resize(static_cast<size_t>(fleet_size_) * fleet_size_);
   rewards_.resize(fleet_size_);
   step_rows_.resize(static_cast<size_t>(fleet_size_) * kRewardRowCount);
@@ -36,7 +37,10 @@ Env::Env(const EnvConfig& config, std::shared_ptr<const Scenario> scenario)
   stayed_.resize(fleet_size_);
   sort_keys_.resize(std::max(fleet_size_, config_.max_active));  // others or pending tasks
   obs_context_.pending.resize(config_.max_active);
-  obs_context_.depot_has_pending.resize(scenario_->depots().size());
+  obs_context_.best_by_depot.resize(scenario_->depots().size());
+  obs_context_.pending_depot_cells.resize(scenario_->depots().size());
+  obs_context_.pending_depot_keys.resize(scenario_->depots().size());
+  obs_context_.held_index.resize(fleet_size_);
   rank_keys_.resize(std::max(fleet_size_ + 8, 32));  // padded blocks of 8, 16 or 32
   ranks_.resize(std::max(fleet_size_ + 8, 32));
   const int64_t w = scenario_->width(), h = scenario_->height();
@@ -171,14 +175,6 @@ StepResult Env::check_end() {
   }
   result.truncated = !result.terminated && state_.step >= config_.max_steps;
   return result;
-}
-
-void Env::set_grounded_if_empty(Uav& uav) {
-  // Grounded for good once the battery cannot pay for a move. Repeated subtraction of
-  // 0.8 Wh drifts by ulps, so "cannot pay" allows for that: 500 Wh pays exactly 625 moves.
-  const double tolerance_wh = 1e-9 * config_.battery_wh;
-  if (uav.battery_wh < tolerance_wh) uav.battery_wh = 0.0;
-  if (uav.battery_wh < config_.move_wh - tolerance_wh) uav.grounded = true;
 }
 
 }  // namespace uavmarl

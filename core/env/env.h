@@ -196,8 +196,24 @@ class Env {
   int create_task(int clinic, Urgency urgency, bool restock);
   void remove_task(int index);
   void penalise_violation(const Task& task, int holder);
-  void set_grounded_if_empty(Uav& uav);
-  int nearest_pending_source_distance(Cell from) const;
+  // Inline: called for every UAV in the moves, service and rewards of every step.
+  void set_grounded_if_empty(Uav& uav) const {
+    // Grounded for good once the battery cannot pay for a move. Repeated subtraction of
+    // 0.8 Wh drifts by ulps, so "cannot pay" allows for that: 500 Wh pays exactly 625 moves.
+    const double tolerance_wh = 1e-9 * config_.battery_wh;
+    if (uav.battery_wh < tolerance_wh) uav.battery_wh = 0.0;
+    if (uav.battery_wh < config_.move_wh - tolerance_wh) uav.grounded = true;
+  }
+  // Manhattan cells to the nearest depot with a pending task (as last counted by
+  // count_pending_by_depot), or -1 when none.
+  int nearest_pending_source_distance(Cell from) const {
+    int best = -1;
+    for (int k = 0; k < pending_depot_count_; ++k) {
+      const int distance = manhattan(from, pending_depot_cells_[k]);
+      if (best < 0 || distance < best) best = distance;
+    }
+    return best;
+  }
   void count_pending_by_depot();
   bool feasible_on_time(const Task& task) const;
   Urgency draw_urgency();
@@ -215,9 +231,17 @@ class Env {
     float offset_x = 0, offset_y = 0;  // multipliers of dx, dy (obs.offsets)
     float active_fraction = 0, pending_fraction = 0, mission_progress = 0;
     int pending_count = 0;
-    std::vector<PendingView> pending;        // capacity max_active
-    std::vector<uint8_t> depot_has_pending;  // per depot (obs.depot_flag), sized once
+    std::vector<PendingView> pending;  // capacity max_active
+    // Per depot, the smallest tie key of its pending tasks (kNoPending when none): the
+    // nearest pending task of a UAV is the best of these after the depots' distances, as
+    // every task of a depot starts from the same cell. Sized once.
+    std::vector<uint64_t> best_by_depot;
+    int pending_depots = 0;                 // depots with a pending task, listed below
+    std::vector<Cell> pending_depot_cells;  // sized once (depots)
+    std::vector<uint64_t> pending_depot_keys;
+    std::vector<int> held_index;  // per UAV, the index of its task in state_.tasks, or -1
   };
+  static constexpr uint64_t kNoPending = ~uint64_t{0};
   void gather_observation_context() const;
   void write_observation_in_context(int uav, float* out) const;
 
@@ -231,6 +255,8 @@ class Env {
   // copy it whole. Its tasks keep a capacity of max_active.
   EnvState state_;
   std::vector<int> pending_by_depot_;
+  std::vector<Cell> pending_depot_cells_;  // the depots with a pending task, by index
+  int pending_depot_count_ = 0;
   std::vector<double> rewards_;           // this step, per UAV
   std::vector<double> step_rows_;         // this step, per UAV and reward row
   std::vector<double> potential_before_;  // Phi_i at the start of this step (potential shaping)
