@@ -4,6 +4,7 @@
 #include <string>
 #include <type_traits>
 
+#include "core/nn/bf16_passes.h"
 #include "core/nn/gemm.h"
 #include "core/nn/init.h"
 
@@ -52,7 +53,7 @@ ConstStridedMap<S> Dense<S>::input() const {
 }
 
 template <class S>
-ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input) {
+ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input, const Bf16Matrix* input_bf16) {
   if (input.rows() != input_size()) {
     check_shape("input", input.rows(), input.cols(), input_size(), input.cols());
   }
@@ -60,17 +61,25 @@ ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input) {
   input_data_ = input.data();
   input_stride_ = input.outerStride();
   MatrixMap<S> y = output_.view();
-  y.colwise() = bias_->value.col(0);  // the product accumulates onto the bias
   bf16_pass_ = precision_ == Precision::kBf16 && input.cols() > kFp32MaxBatch;
   if constexpr (std::is_same_v<S, float>) {
     if (bf16_pass_) {
       weight_bf16_.assign(weight_->value);
-      input_bf16_.assign(input);
-      add_product_bf16(weight_bf16_, Op::kPlain, input_bf16_, Op::kPlain, y);
-      activate<S>(activation_, y);
+      if (input_bf16 != nullptr) {
+        check_shape("bf16 input", input_bf16->rows(), input_bf16->cols(), input.rows(),
+                    input.cols());
+        input16_ = input_bf16;
+      } else {
+        input_bf16_.assign(input);
+        input16_ = &input_bf16_;
+      }
+      set_product_bf16(weight_bf16_, Op::kPlain, *input16_, Op::kPlain, y);
+      bias_activate_bf16(activation_, bias_->value.col(0), y,
+                         bf16_output_ ? &output_bf16_ : nullptr);
       return output();
     }
   }
+  y.colwise() = bias_->value.col(0);  // the product accumulates onto the bias
   add_product<S>(weight_->value, Op::kPlain, input, Op::kPlain, y);
   activate<S>(activation_, y);
   return output();
@@ -80,6 +89,18 @@ template <class S>
 void Dense<S>::backward(const ConstMatrixRef<S>& output_grad) {
   check_shape("output gradient", output_grad.rows(), output_grad.cols(), output_size(),
               output_.cols());
+  if constexpr (std::is_same_v<S, float>) {
+    if (bf16_pass_ && activation_ != Activation::kIdentity) {
+      // dz in bf16 and the bias gradient from one pass over the output gradient.
+      activation_backward_bf16(activation_, output_.view(), output_grad, bias_->grad.col(0),
+                               grad_bf16_, bf16_scratch_);
+      add_product_bf16(grad_bf16_, Op::kPlain, *input16_, Op::kTransposed, weight_->grad);
+      if (needs_input_grad_) {
+        set_product_bf16(weight_bf16_, Op::kTransposed, grad_bf16_, Op::kPlain, input_grad_.view());
+      }
+      return;
+    }
+  }
   if (activation_ == Activation::kIdentity) {
     accumulate_grads(output_grad);
     return;
@@ -94,12 +115,10 @@ void Dense<S>::accumulate_grads(const ConstMatrixRef<S>& grad_z) {
   if constexpr (std::is_same_v<S, float>) {
     if (bf16_pass_) {
       grad_bf16_.assign(grad_z);
-      add_product_bf16(grad_bf16_, Op::kPlain, input_bf16_, Op::kTransposed, weight_->grad);
+      add_product_bf16(grad_bf16_, Op::kPlain, *input16_, Op::kTransposed, weight_->grad);
       bias_->grad.noalias() += grad_z.rowwise().sum();
       if (!needs_input_grad_) return;
-      MatrixMap<S> grad_x = input_grad_.view();
-      grad_x.setZero();
-      add_product_bf16(weight_bf16_, Op::kTransposed, grad_bf16_, Op::kPlain, grad_x);
+      set_product_bf16(weight_bf16_, Op::kTransposed, grad_bf16_, Op::kPlain, input_grad_.view());
       return;
     }
   }

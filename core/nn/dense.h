@@ -15,9 +15,14 @@
 //
 // In Precision::kBf16 (precision.h; float layers only) the products of a training batch
 // run in bf16 with fp32 accumulation: forward() rounds W and the input to bf16 once, and
-// backward() reuses both (W^T G, G X^T) with the output gradient rounded once for its two
-// products. The fp32 W stays the master copy. Acting batches (at most kFp32MaxBatch
-// columns) stay fp32: measured faster there (dense.cpp).
+// backward() reuses both (W^T G, G X^T) with the pre-activation gradient rounded once for
+// its two products. The fp32 W stays the master copy. The passes over the activations are
+// fused (bf16_passes.h): W x is written over the output, then one pass adds the bias,
+// applies the activation and, for a layer with set_bf16_output, rounds the output to bf16
+// for the next layer, which takes that copy (forward's INPUT_BF16) instead of rounding its
+// input again; backward's one pass leaves the pre-activation gradient in bf16 only.
+// Acting batches (at most kFp32MaxBatch columns) stay fp32: measured faster there
+// (dense.cpp).
 #pragma once
 
 #include <string_view>
@@ -54,12 +59,21 @@ class Dense {
   // Sizes the buffers for BATCH columns; forward() does this itself.
   void resize_batch(Index batch);
 
-  // act(W x + b) for the columns of INPUT (input_size x batch).
-  ConstMatrixMap<S> forward(const ConstMatrixRef<S>& input);
+  // act(W x + b) for the columns of INPUT (input_size x batch). INPUT_BF16, when not null,
+  // is INPUT rounded to bf16 (the previous layer's output_bf16()): a bf16 pass multiplies
+  // it instead of rounding INPUT again. Like INPUT, it must stay unchanged until backward().
+  ConstMatrixMap<S> forward(const ConstMatrixRef<S>& input, const Bf16Matrix* input_bf16 = nullptr);
   // OUTPUT_GRAD is dL/dy (output_size x batch) for the last forward().
   void backward(const ConstMatrixRef<S>& output_grad);
 
   ConstMatrixMap<S> output() const { return output_.view(); }
+  // Whether a bf16 forward() also leaves its output rounded to bf16 (output_bf16()), for a
+  // next layer of the same network. Off by default.
+  void set_bf16_output(bool on) { bf16_output_ = on; }
+  // The last forward()'s output in bf16, or null when that pass did not make one.
+  const Bf16Matrix* output_bf16() const {
+    return bf16_pass_ && bf16_output_ ? &output_bf16_ : nullptr;
+  }
   // dL/dx of the last backward(); empty unless needs_input_grad.
   ConstMatrixMap<S> input_grad() const { return input_grad_.view(); }
 
@@ -84,7 +98,10 @@ class Dense {
   bool needs_input_grad_;
   Precision precision_;
   bool bf16_pass_ = false;  // the last forward() ran in bf16: backward() does too
-  Bf16Matrix weight_bf16_, input_bf16_, grad_bf16_;
+  bool bf16_output_ = false;
+  Bf16Matrix weight_bf16_, input_bf16_, grad_bf16_, output_bf16_;
+  const Bf16Matrix* input16_ = nullptr;  // what the bf16 pass multiplied: input_bf16_ or given
+  Vector<S> bf16_scratch_;
   const S* input_data_ = nullptr;
   Index input_stride_ = 0;
   BatchMatrix<S> output_;

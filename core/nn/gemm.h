@@ -48,14 +48,24 @@ template <class S>
 void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
                  MatrixRef<S> c, Precision precision);
 
+// fp32 -> bf16, round to nearest even, of N values: with avx512_bf16's vcvtneps2bf16
+// where the CPU has it (detected at run time), else a portable loop. The two give the same
+// bits but for fp32 denormals, which the instruction flushes to (signed) zero.
+void convert_to_bf16(const float* in, Index n, std::uint16_t* out);
+// The portable loop alone (tests compare the two).
+void convert_to_bf16_portable(const float* in, Index n, std::uint16_t* out);
+
 // A column-major, contiguous bf16 copy of an fp32 matrix; grows to the largest size it
 // has held and is then reused (no allocation in steady state).
 class Bf16Matrix {
  public:
   void assign(const ConstMatrixRef<float>& x);
+  // ROWS x COLS with undefined contents, for a pass that writes the values itself.
+  void resize(Index rows, Index cols);
   Index rows() const { return rows_; }
   Index cols() const { return cols_; }
   const std::uint16_t* data() const { return storage_.data(); }
+  std::uint16_t* data() { return storage_.data(); }
   // Back to fp32 (tests).
   Matrix<float> to_float() const;
 
@@ -68,6 +78,10 @@ class Bf16Matrix {
 // C += op(A) op(B) with bf16 operands and fp32 accumulation, on a CPU with AMX
 // (precision.h: resolve_precision() refuses bf16 elsewhere).
 void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
+                      MatrixRef<float> c);
+// C = op(A) op(B), the same product written over C (whose old values are not read, nor
+// need to be set): a layer adds its bias in the pass over the output that follows.
+void set_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
                       MatrixRef<float> c);
 
 }  // namespace uavmarl::nn

@@ -30,10 +30,6 @@ inline std::uint16_t to_bf16(float x) {
   return static_cast<std::uint16_t>(bits >> 16);
 }
 
-void convert_portable(const float* in, Index n, std::uint16_t* out) {
-  for (Index i = 0; i < n; ++i) out[i] = to_bf16(in[i]);
-}
-
 // The same with avx512_bf16's vcvtneps2bf16 (every AMX CPU has it), chosen at run time:
 // twice the portable loop's speed for a 512 x 256 weight matrix. Identical bits but for
 // fp32 denormals, which the instruction flushes to zero.
@@ -47,15 +43,6 @@ __attribute__((target("avx512f,avx512bf16,avx512vl"))) void convert_avx512_bf16(
   for (; i < n; ++i) out[i] = to_bf16(in[i]);
 }
 
-void convert(const float* in, Index n, std::uint16_t* out) {
-  static const bool vector = detected_cpu_features().avx512_bf16;
-  if (vector) {
-    convert_avx512_bf16(in, n, out);
-  } else {
-    convert_portable(in, n, out);
-  }
-}
-
 using dnnl::memory;
 
 // One primitive per product shape, with its memory objects, whose data handles are set
@@ -66,7 +53,8 @@ struct Product {
   std::vector<unsigned char> scratchpad_storage;
 };
 
-using ShapeKey = std::tuple<Index, Index, Index, bool, bool, Index>;  // m, n, k, ta, tb, ldc
+// m, n, k, ta, tb, ldc, accumulate
+using ShapeKey = std::tuple<Index, Index, Index, bool, bool, Index, bool>;
 
 // Everything oneDNN needs on one thread. oneDNN 2.6 as Debian builds it threads with
 // OpenMP: limiting this thread's OpenMP team to itself, before the first primitive is
@@ -81,17 +69,18 @@ class ThreadContext {
     return cpu;
   }
 
-  Product& product(Index m, Index n, Index k, bool ta, bool tb, Index ldc) {
-    const ShapeKey key{m, n, k, ta, tb, ldc};
+  Product& product(Index m, Index n, Index k, bool ta, bool tb, Index ldc, bool accumulate) {
+    const ShapeKey key{m, n, k, ta, tb, ldc, accumulate};
     auto found = products_.find(key);
     if (found != products_.end()) return *found->second;
-    return *products_.emplace(key, create(m, n, k, ta, tb, ldc)).first->second;
+    return *products_.emplace(key, create(m, n, k, ta, tb, ldc, accumulate)).first->second;
   }
 
   dnnl::stream& stream() { return stream_; }
 
  private:
-  std::unique_ptr<Product> create(Index m, Index n, Index k, bool ta, bool tb, Index ldc) {
+  std::unique_ptr<Product> create(Index m, Index n, Index k, bool ta, bool tb, Index ldc,
+                                  bool accumulate) {
     using dt = memory::data_type;
     // src = op(B)^T, n x k: B stored k x n (plain) is row-major n x k; B stored n x k
     // (transposed) is its column-major form.
@@ -102,10 +91,12 @@ class ThreadContext {
     const memory::desc weights(memory::dims{k, m}, dt::bf16,
                                ta ? memory::dims{1, k} : memory::dims{m, 1});
     const memory::desc dst(memory::dims{n, m}, dt::f32, memory::dims{ldc, 1});
-    dnnl::post_ops sum;
-    sum.append_sum(1.0f);
     dnnl::primitive_attr attr;
-    attr.set_post_ops(sum);
+    if (accumulate) {
+      dnnl::post_ops sum;
+      sum.append_sum(1.0f);
+      attr.set_post_ops(sum);
+    }
     attr.set_scratchpad_mode(dnnl::scratchpad_mode::user);
     const dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(src, weights, dst), attr, engine_);
     auto p = std::make_unique<Product>();
@@ -136,17 +127,34 @@ ThreadContext& thread_context() {
 
 }  // namespace
 
-void Bf16Matrix::assign(const ConstMatrixRef<float>& x) {
-  rows_ = x.rows();
-  cols_ = x.cols();
+void convert_to_bf16_portable(const float* in, Index n, std::uint16_t* out) {
+  for (Index i = 0; i < n; ++i) out[i] = to_bf16(in[i]);
+}
+
+void convert_to_bf16(const float* in, Index n, std::uint16_t* out) {
+  static const bool vector = detected_cpu_features().avx512_bf16;
+  if (vector) {
+    convert_avx512_bf16(in, n, out);
+  } else {
+    convert_to_bf16_portable(in, n, out);
+  }
+}
+
+void Bf16Matrix::resize(Index rows, Index cols) {
+  rows_ = rows;
+  cols_ = cols;
   const auto size = static_cast<size_t>(rows_ * cols_);
   if (storage_.size() < size) storage_.resize(size);
+}
+
+void Bf16Matrix::assign(const ConstMatrixRef<float>& x) {
+  resize(x.rows(), x.cols());
   if (x.outerStride() == rows_) {
-    convert(x.data(), rows_ * cols_, storage_.data());
+    convert_to_bf16(x.data(), rows_ * cols_, storage_.data());
     return;
   }
   for (Index j = 0; j < cols_; ++j)
-    convert(x.data() + j * x.outerStride(), rows_, &storage_[j * rows_]);
+    convert_to_bf16(x.data() + j * x.outerStride(), rows_, &storage_[j * rows_]);
 }
 
 Matrix<float> Bf16Matrix::to_float() const {
@@ -158,15 +166,18 @@ Matrix<float> Bf16Matrix::to_float() const {
   return x;
 }
 
-void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
-                      MatrixRef<float> c) {
+namespace {
+
+void product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b, MatrixRef<float> c,
+                  bool accumulate) {
   const bool ta = op_a == Op::kTransposed;
   const bool tb = op_b == Op::kTransposed;
   const auto [m, n, k] = product_shape(a.rows(), a.cols(), op_a, b.rows(), b.cols(), op_b, c.rows(),
                                        c.cols(), "bf16 product");
+  if (k == 0 && !accumulate) c.setZero();
   if (m == 0 || n == 0 || k == 0) return;
   ThreadContext& context = thread_context();
-  Product& p = context.product(m, n, k, ta, tb, c.outerStride());
+  Product& p = context.product(m, n, k, ta, tb, c.outerStride(), accumulate);
   p.src.set_data_handle(const_cast<std::uint16_t*>(b.data()));
   p.weights.set_data_handle(const_cast<std::uint16_t*>(a.data()));
   p.dst.set_data_handle(c.data());
@@ -174,6 +185,18 @@ void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b
                                          {DNNL_ARG_WEIGHTS, p.weights},
                                          {DNNL_ARG_DST, p.dst},
                                          {DNNL_ARG_SCRATCHPAD, p.scratchpad}});
+}
+
+}  // namespace
+
+void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
+                      MatrixRef<float> c) {
+  product_bf16(a, op_a, b, op_b, c, true);
+}
+
+void set_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
+                      MatrixRef<float> c) {
+  product_bf16(a, op_a, b, op_b, c, false);
 }
 
 }  // namespace uavmarl::nn

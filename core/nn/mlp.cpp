@@ -23,6 +23,7 @@ Mlp<S>::Mlp(ParameterSet<S>& params, std::string_view prefix, const MlpSpec& spe
     layers_.emplace_back(params, std::string(prefix) + "/" + std::to_string(i), in, out,
                          last ? spec.output_activation : spec.hidden_activation,
                          i > 0 || spec.needs_input_grad, spec.precision);
+    layers_.back().set_bf16_output(!last);  // the next layer multiplies it in bf16
     in = out;
   }
 }
@@ -41,7 +42,9 @@ void Mlp<S>::resize_batch(Index batch) {
 template <class S>
 ConstMatrixMap<S> Mlp<S>::forward(const ConstMatrixRef<S>& input) {
   layers_.front().forward(input);
-  for (std::size_t i = 1; i < layers_.size(); ++i) layers_[i].forward(layers_[i - 1].output());
+  for (std::size_t i = 1; i < layers_.size(); ++i) {
+    layers_[i].forward(layers_[i - 1].output(), layers_[i - 1].output_bf16());
+  }
   return output();
 }
 
