@@ -25,6 +25,18 @@ void check_shape(const char* what, Index rows, Index cols, Index want_rows, Inde
 // already in bf16); batch 16: f32 117 us, bf16 121 us; batch 32: f32 313 us, bf16 166 us.
 constexpr Index kFp32MaxBatch = 16;
 
+// oneDNN 2.6's AMX kernels want a product's inner size in multiples of 32 (one tile row
+// of bf16 pairs): with the paper's 48 observations at N = 8 the first layer's forward
+// product (512 units, batch 128) took 40.6 us, 57.3 us written over C, against 16.7 and
+// 13.7 us with the input padded with zeros to 64 (one thread, same run; batch 256 with 54
+// inputs: 83-114 us against 50-53 us). So a bf16 forward pads W's columns and the input's
+// rows with zeros up to the next multiple; the zeros add nothing to the sums.
+constexpr Index kBf16InnerAlign = 32;
+
+Index padded_inner(Index size) {
+  return (size + kBf16InnerAlign - 1) / kBf16InnerAlign * kBf16InnerAlign;
+}
+
 }  // namespace
 
 template <class S>
@@ -64,7 +76,6 @@ ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input, const Bf16Ma
   bf16_pass_ = precision_ == Precision::kBf16 && input.cols() > kFp32MaxBatch;
   if constexpr (std::is_same_v<S, float>) {
     if (bf16_pass_) {
-      weight_bf16_.assign(weight_->value);
       if (input_bf16 != nullptr) {
         check_shape("bf16 input", input_bf16->rows(), input_bf16->cols(), input.rows(),
                     input.cols());
@@ -73,7 +84,15 @@ ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input, const Bf16Ma
         input_bf16_.assign(input);
         input16_ = &input_bf16_;
       }
-      set_product_bf16(weight_bf16_, Op::kPlain, *input16_, Op::kPlain, y);
+      const Index inner = padded_inner(input_size());
+      if (inner == input_size()) {
+        weight_bf16_.assign(weight_->value);
+        set_product_bf16(weight_bf16_, Op::kPlain, *input16_, Op::kPlain, y);
+      } else {  // backward's products take the unpadded input and W's leading columns
+        weight_bf16_.assign_padded_cols(weight_->value, inner);
+        padded_input_bf16_.assign_padded_rows(input, inner);
+        set_product_bf16(weight_bf16_, Op::kPlain, padded_input_bf16_, Op::kPlain, y);
+      }
       bias_activate_bf16(activation_, bias_->value.col(0), y,
                          bf16_output_ ? &output_bf16_ : nullptr);
       return output();
@@ -96,7 +115,8 @@ void Dense<S>::backward(const ConstMatrixRef<S>& output_grad) {
                                grad_bf16_, bf16_scratch_);
       add_product_bf16(grad_bf16_, Op::kPlain, *input16_, Op::kTransposed, weight_->grad);
       if (needs_input_grad_) {
-        set_product_bf16(weight_bf16_, Op::kTransposed, grad_bf16_, Op::kPlain, input_grad_.view());
+        set_product_bf16(weight_bf16_.leading_columns(input_size()), Op::kTransposed, grad_bf16_,
+                         Op::kPlain, input_grad_.view());
       }
       return;
     }
@@ -118,7 +138,8 @@ void Dense<S>::accumulate_grads(const ConstMatrixRef<S>& grad_z) {
       add_product_bf16(grad_bf16_, Op::kPlain, *input16_, Op::kTransposed, weight_->grad);
       bias_->grad.noalias() += grad_z.rowwise().sum();
       if (!needs_input_grad_) return;
-      set_product_bf16(weight_bf16_, Op::kTransposed, grad_bf16_, Op::kPlain, input_grad_.view());
+      set_product_bf16(weight_bf16_.leading_columns(input_size()), Op::kTransposed, grad_bf16_,
+                       Op::kPlain, input_grad_.view());
       return;
     }
   }

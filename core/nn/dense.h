@@ -99,7 +99,7 @@ class Dense {
   Precision precision_;
   bool bf16_pass_ = false;  // the last forward() ran in bf16: backward() does too
   bool bf16_output_ = false;
-  Bf16Matrix weight_bf16_, input_bf16_, grad_bf16_, output_bf16_;
+  Bf16Matrix weight_bf16_, input_bf16_, grad_bf16_, output_bf16_, padded_input_bf16_;
   const Bf16Matrix* input16_ = nullptr;  // what the bf16 pass multiplied: input_bf16_ or given
   Vector<S> bf16_scratch_;
   const S* input_data_ = nullptr;

@@ -55,11 +55,23 @@ void convert_to_bf16(const float* in, Index n, std::uint16_t* out);
 // The portable loop alone (tests compare the two).
 void convert_to_bf16_portable(const float* in, Index n, std::uint16_t* out);
 
+// A column-major, contiguous bf16 matrix that a product reads: a Bf16Matrix or its
+// leading columns.
+struct Bf16View {
+  const std::uint16_t* data = nullptr;
+  Index rows = 0;
+  Index cols = 0;
+};
+
 // A column-major, contiguous bf16 copy of an fp32 matrix; grows to the largest size it
 // has held and is then reused (no allocation in steady state).
 class Bf16Matrix {
  public:
   void assign(const ConstMatrixRef<float>& x);
+  // X below which each column continues with zeros to ROWS (>= X's rows) entries, or
+  // followed by zero columns to COLS: a product's inner size padded (dense.cpp).
+  void assign_padded_rows(const ConstMatrixRef<float>& x, Index rows);
+  void assign_padded_cols(const ConstMatrixRef<float>& x, Index cols);
   // ROWS x COLS with undefined contents, for a pass that writes the values itself.
   void resize(Index rows, Index cols);
   Index rows() const { return rows_; }
@@ -68,6 +80,9 @@ class Bf16Matrix {
   std::uint16_t* data() { return storage_.data(); }
   // Back to fp32 (tests).
   Matrix<float> to_float() const;
+  operator Bf16View() const { return {storage_.data(), rows_, cols_}; }
+  // The first COLS columns, without a copy.
+  Bf16View leading_columns(Index cols) const { return {storage_.data(), rows_, cols}; }
 
  private:
   std::vector<std::uint16_t> storage_;
@@ -77,11 +92,9 @@ class Bf16Matrix {
 
 // C += op(A) op(B) with bf16 operands and fp32 accumulation, on a CPU with AMX
 // (precision.h: resolve_precision() refuses bf16 elsewhere).
-void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
-                      MatrixRef<float> c);
+void add_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c);
 // C = op(A) op(B), the same product written over C (whose old values are not read, nor
 // need to be set): a layer adds its bias in the pass over the output that follows.
-void set_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
-                      MatrixRef<float> c);
+void set_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c);
 
 }  // namespace uavmarl::nn

@@ -9,6 +9,7 @@
 #include <immintrin.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -157,6 +158,22 @@ void Bf16Matrix::assign(const ConstMatrixRef<float>& x) {
     convert_to_bf16(x.data() + j * x.outerStride(), rows_, &storage_[j * rows_]);
 }
 
+void Bf16Matrix::assign_padded_rows(const ConstMatrixRef<float>& x, Index rows) {
+  resize(rows, x.cols());
+  for (Index j = 0; j < cols_; ++j) {
+    std::uint16_t* column = &storage_[j * rows_];
+    convert_to_bf16(x.data() + j * x.outerStride(), x.rows(), column);
+    std::fill(column + x.rows(), column + rows_, std::uint16_t{0});
+  }
+}
+
+void Bf16Matrix::assign_padded_cols(const ConstMatrixRef<float>& x, Index cols) {
+  assign(x);
+  resize(rows_, cols);
+  std::fill(storage_.begin() + x.rows() * x.cols(), storage_.begin() + rows_ * cols_,
+            std::uint16_t{0});
+}
+
 Matrix<float> Bf16Matrix::to_float() const {
   Matrix<float> x(rows_, cols_);
   for (Index i = 0; i < rows_ * cols_; ++i) {
@@ -168,18 +185,18 @@ Matrix<float> Bf16Matrix::to_float() const {
 
 namespace {
 
-void product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b, MatrixRef<float> c,
+void product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c,
                   bool accumulate) {
   const bool ta = op_a == Op::kTransposed;
   const bool tb = op_b == Op::kTransposed;
-  const auto [m, n, k] = product_shape(a.rows(), a.cols(), op_a, b.rows(), b.cols(), op_b, c.rows(),
-                                       c.cols(), "bf16 product");
+  const auto [m, n, k] =
+      product_shape(a.rows, a.cols, op_a, b.rows, b.cols, op_b, c.rows(), c.cols(), "bf16 product");
   if (k == 0 && !accumulate) c.setZero();
   if (m == 0 || n == 0 || k == 0) return;
   ThreadContext& context = thread_context();
   Product& p = context.product(m, n, k, ta, tb, c.outerStride(), accumulate);
-  p.src.set_data_handle(const_cast<std::uint16_t*>(b.data()));
-  p.weights.set_data_handle(const_cast<std::uint16_t*>(a.data()));
+  p.src.set_data_handle(const_cast<std::uint16_t*>(b.data));
+  p.weights.set_data_handle(const_cast<std::uint16_t*>(a.data));
   p.dst.set_data_handle(c.data());
   p.primitive.execute(context.stream(), {{DNNL_ARG_SRC, p.src},
                                          {DNNL_ARG_WEIGHTS, p.weights},
@@ -189,13 +206,11 @@ void product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b, Ma
 
 }  // namespace
 
-void add_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
-                      MatrixRef<float> c) {
+void add_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c) {
   product_bf16(a, op_a, b, op_b, c, true);
 }
 
-void set_product_bf16(const Bf16Matrix& a, Op op_a, const Bf16Matrix& b, Op op_b,
-                      MatrixRef<float> c) {
+void set_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c) {
   product_bf16(a, op_a, b, op_b, c, false);
 }
 
