@@ -163,6 +163,7 @@ int run_bench(const Args& args) {
   } else {
     NnBenchOptions options;
     options.repeats = settings.repeats;
+    options.minibatch = settings.nn_minibatch;
     options.threads = all_threads;
     const nn::CpuFeatures& cpu = nn::detected_cpu_features();
     options.precisions = supported_precisions(cpu);

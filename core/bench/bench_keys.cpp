@@ -28,6 +28,11 @@ const config::FieldBindings<BenchSettings>& bench_bindings() {
                        "Nodes of the synthetic OpenStreetMap extract (bench osm)")
                .at_least(1),
            &BenchSettings::osm_nodes);
+    b.bind(integer_field("nn_minibatch", "samples",
+                         "Minibatch of the SGD step and the products (bench nn); 128 is RLlib's "
+                         "PPO default, 512 ppo's own")
+               .at_least(1),
+           &BenchSettings::nn_minibatch);
     b.bind(string_field("algorithms",
                         "Comma-separated algorithms to measure (bench train); empty: every "
                         "registered one"),

@@ -18,6 +18,7 @@ struct BenchSettings {
   double train_seconds = 2.0;
   std::string algorithms;  // comma-separated; empty: all
   int64_t osm_nodes = 1'000'000;
+  int nn_minibatch = 128;  // RLlib's; the ppo algorithm defaults to 512 (algorithms/README.md)
   int serve_connections = 16;
   int serve_requests = 20000;
   double serve_seconds = 5.0;

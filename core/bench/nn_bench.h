@@ -1,7 +1,8 @@
 // `uavmarl bench nn`: the learner's arithmetic on the paper's network (observation of
-// N = 8 UAVs, hidden 512-256-128, tanh, separate actor and critic, minibatch 128), in
-// each precision the CPU supports (f32; bf16 with fp32 accumulation where it has AMX,
-// nn/precision.h), every figure measured in the same run, repeats interleaved:
+// N = 8 UAVs, hidden 512-256-128, tanh, separate actor and critic, minibatch 128 by
+// default, bench.nn_minibatch: ppo's own default is 512), in each precision the CPU
+// supports (f32; bf16 with fp32 accumulation where it has AMX, nn/precision.h), every
+// figure measured in the same run, repeats interleaved:
 //   - SGD throughput in sample-gradient passes per second (forward, backward and an Adam
 //     step of actor and critic over one minibatch, counted as its samples), on one thread
 //     and on all threads (one independent network per thread);
@@ -23,7 +24,7 @@ namespace uavmarl {
 struct NnBenchOptions {
   int observation_size = 48;  // 27 + 3 (N - 1) at N = 8
   std::vector<int> hidden = {512, 256, 128};
-  int minibatch = 128;
+  int minibatch = 128;  // bench.nn_minibatch
   int acting_batch = 8;
   int repeats = 5;
   double seconds_per_repeat = 0.5;

@@ -107,6 +107,13 @@ TEST(BenchCommand, NnSuitePrintsSgdCeilingAndActing) {
   }
 }
 
+TEST(BenchCommand, NnSuiteTakesTheMinibatch) {
+  const auto r = run_uavmarl("bench nn --repeats 1 --bench.nn_minibatch 512");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("minibatch 512"), std::string::npos) << r.output;
+  EXPECT_EQ(run_uavmarl("bench nn --repeats 1 --bench.nn_minibatch 0").exit_code, 2);
+}
+
 TEST(BenchCommand, UnknownSuiteIsUsageError) {
   const auto r = run_uavmarl("bench gpu");
   EXPECT_EQ(r.exit_code, 2);
