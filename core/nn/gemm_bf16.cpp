@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include <oneapi/dnnl/dnnl.hpp>
@@ -47,11 +48,13 @@ __attribute__((target("avx512f,avx512bf16,avx512vl"))) void convert_avx512_bf16(
 using dnnl::memory;
 
 // One primitive per product shape, with its memory objects, whose data handles are set
-// per call, and its scratchpad.
+// per call, its scratchpad and its argument list for the C API's execute (the C++ one
+// builds an unordered_map of the arguments on the heap at every call).
 struct Product {
   dnnl::matmul primitive;
   memory src, weights, dst, scratchpad;
   std::vector<unsigned char> scratchpad_storage;
+  dnnl_exec_arg_t args[4];
 };
 
 // m, n, k, ta, tb, ldc, accumulate
@@ -107,6 +110,10 @@ class ThreadContext {
     p->dst = memory(dst, engine_, DNNL_MEMORY_NONE);
     p->scratchpad_storage.resize(pd.scratchpad_desc().get_size() + 64);
     p->scratchpad = memory(pd.scratchpad_desc(), engine_, p->scratchpad_storage.data());
+    p->args[0] = {DNNL_ARG_SRC, p->src.get()};
+    p->args[1] = {DNNL_ARG_WEIGHTS, p->weights.get()};
+    p->args[2] = {DNNL_ARG_DST, p->dst.get()};
+    p->args[3] = {DNNL_ARG_SCRATCHPAD, p->scratchpad.get()};
     return p;
   }
 
@@ -198,10 +205,11 @@ void product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, Matrix
   p.src.set_data_handle(const_cast<std::uint16_t*>(b.data));
   p.weights.set_data_handle(const_cast<std::uint16_t*>(a.data));
   p.dst.set_data_handle(c.data());
-  p.primitive.execute(context.stream(), {{DNNL_ARG_SRC, p.src},
-                                         {DNNL_ARG_WEIGHTS, p.weights},
-                                         {DNNL_ARG_DST, p.dst},
-                                         {DNNL_ARG_SCRATCHPAD, p.scratchpad}});
+  const dnnl_status_t status =
+      dnnl_primitive_execute(p.primitive.get(), context.stream().get(), 4, p.args);
+  if (status != dnnl_success) {
+    throw std::runtime_error("oneDNN matmul failed (status " + std::to_string(status) + ")");
+  }
 }
 
 }  // namespace
