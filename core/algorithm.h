@@ -25,6 +25,11 @@ struct TrainContext {
   EnvConfig env;
   std::shared_ptr<const Scenario> scenario;
   uint64_t seed = 0;
+  // The OS threads the run may hold in all: its caller's and any it starts itself (the
+  // asynchronous actors of IMPALA and APPO); 0: the calling arena's concurrency. `train`
+  // gives --threads; a sweep gives each cell its share of --threads while the cell's TBB
+  // work runs in the sweep's shared arena, whose concurrency is then no budget of the cell.
+  int threads = 0;
 };
 
 // What one training iteration did.

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/io/group.h"
+#include "core/train/train_keys.h"
 
 namespace uavmarl {
 namespace {
@@ -18,6 +19,16 @@ std::string actor_group(int k) { return "actor_" + std::to_string(k); }
 
 }  // namespace
 
+int actor_thread_count(int actors, int threads, bool deterministic) {
+  if (deterministic) return 0;
+  return std::max(0, std::min(actors, threads - 1));
+}
+
+int actor_thread_count(const config::Config& config, int threads) {
+  const TrainSettings train = train_settings_from(config);
+  return actor_thread_count(train.workers, threads, train.deterministic);
+}
+
 ActorPool::ActorPool(const TrainContext& context, const ActorPoolSettings& settings,
                      const nn::MlpSpec& actor_spec, const WeightBroadcast& weights, uint64_t seed)
     : settings_(settings),
@@ -25,7 +36,8 @@ ActorPool::ActorPool(const TrainContext& context, const ActorPoolSettings& setti
       fragment_envs_(settings.envs_per_actor),
       fleet_(context.env.fleet_size),
       obs_size_(Env::observation_size(context.env)),
-      max_episode_steps_(context.env.max_steps) {
+      max_episode_steps_(context.env.max_steps),
+      thread_budget_(context.threads) {
   actors_.reserve(settings.actors);
   for (int k = 0; k < settings.actors; ++k) {
     actors_.push_back(std::make_unique<FragmentActor>(context, k, settings.envs_per_actor,
@@ -38,7 +50,11 @@ ActorPool::~ActorPool() { stop(); }
 
 void ActorPool::next_batch(int64_t first, std::vector<RolloutFragment*>& batch,
                            Clock::duration& waited) {
-  if (!started_) start(settings_.deterministic ? 1 : tbb::this_task_arena::max_concurrency());
+  if (!started_) {
+    const int budget =
+        thread_budget_ > 0 ? thread_budget_ : tbb::this_task_arena::max_concurrency();
+    start(actor_thread_count(settings_.actors, budget, settings_.deterministic));
+  }
   batch.clear();
   waited = Clock::duration::zero();
   if (!asynchronous()) {
@@ -67,9 +83,8 @@ void ActorPool::release(std::vector<RolloutFragment*>& batch) {
   batch.clear();
 }
 
-void ActorPool::start(int threads) {
+void ActorPool::start(int actor_threads) {
   started_ = true;
-  const int actor_threads = std::min(settings_.actors, threads - 1);
   const int buffers = actor_threads > 0
                           ? settings_.queue_capacity + actor_threads + settings_.batch_fragments
                           : settings_.batch_fragments;

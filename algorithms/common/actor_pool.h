@@ -4,7 +4,9 @@
 //
 // Asynchronous (train.deterministic = false and a thread budget of at least 2): beside the
 // learner's thread the pool starts budget - 1 actor threads (at most one per actor), so
-// --threads N bounds them all; actor thread p runs actors p, p + threads, ... in turn,
+// the budget bounds them all. The budget is TrainContext::threads (`train`: --threads; a
+// sweep's cell: its share of the sweep's threads), else the calling arena's concurrency;
+// actor thread p runs actors p, p + threads, ... in turn,
 // stepping their environments on its own one-thread TBB arena. An actor takes the newest
 // published weights, samples a fragment and pushes it into the bounded learner queue,
 // waiting there while it is full; the learner pops fragments as they come.
@@ -47,6 +49,13 @@ struct ActorPoolSettings {
   bool deterministic = false;
 };
 
+// The actor threads a pool of ACTORS starts with a budget of THREADS (the learner's
+// included): none when DETERMINISTIC or THREADS < 2, else THREADS - 1, at most ACTORS.
+int actor_thread_count(int actors, int threads, bool deterministic);
+// The same for a run of CONFIG (train.workers, train.deterministic): the
+// AlgorithmEntry::extra_threads of the algorithms built on this pool.
+int actor_thread_count(const config::Config& config, int threads);
+
 class ActorPool {
  public:
   using Clock = std::chrono::steady_clock;
@@ -59,7 +68,8 @@ class ActorPool {
 
   // The next batch_fragments fragments into BATCH, and the time the caller waited for
   // them. Lock-step: fragments FIRST .. FIRST + batch_fragments - 1 of the schedule.
-  // The first call picks the mode from the calling arena's concurrency.
+  // The first call picks the mode from the thread budget (TrainContext::threads, or the
+  // calling arena's concurrency when that is 0).
   void next_batch(int64_t first, std::vector<RolloutFragment*>& batch, Clock::duration& waited);
   // Gives BATCH's buffers back once the learner is done with them.
   void release(std::vector<RolloutFragment*>& batch);
@@ -81,7 +91,7 @@ class ActorPool {
   void stop();
 
  private:
-  void start(int threads);
+  void start(int actor_threads);
   void sample_lock_step(int64_t first, std::vector<RolloutFragment*>& batch);
   void run_thread(int thread);
   void pause();
@@ -93,6 +103,7 @@ class ActorPool {
   std::vector<std::unique_ptr<FragmentActor>> actors_;
   std::vector<std::unique_ptr<RolloutFragment>> buffers_;
   int fragment_envs_ = 0, fleet_ = 0, obs_size_ = 0, max_episode_steps_ = 0;
+  int thread_budget_ = 0;  // TrainContext::threads
   bool started_ = false;
 
   // Asynchronous mode.

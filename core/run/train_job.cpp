@@ -59,7 +59,7 @@ struct RunPlan {
                  nn::precision_name(nn::precision_from(config))} {}
 
   std::unique_ptr<Algorithm> make_algorithm() const {
-    return entry.make(TrainContext{config, env, scenario, seed});
+    return entry.make(TrainContext{config, env, scenario, seed, resolve_thread_count(job.threads)});
   }
 };
 

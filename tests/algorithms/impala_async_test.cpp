@@ -136,6 +136,22 @@ TEST(ImpalaAsync, OneThreadFallsBackToLockStep) {
   });
 }
 
+TEST(ImpalaAsync, TheRunsThreadBudgetNotTheArenaBoundsTheActorThreads) {
+  // A sweep's cell: its TBB work in a shared arena of 4, a budget of 2 OS threads of its
+  // own (the learner's and one actor thread), or of 1 (lock-step, no thread at all).
+  test::AsyncTestWorld world(Overrides{{"impala.train_batch_size", "100"}});
+  for (const int budget : {1, 2}) {
+    run_with_threads(4, [&] {
+      TrainContext context = world.context();
+      context.threads = budget;
+      Impala impala(context);
+      impala.train_iteration();
+      EXPECT_EQ(impala.actor_threads(), budget - 1) << budget;
+      EXPECT_EQ(impala.asynchronous(), budget > 1) << budget;
+    });
+  }
+}
+
 TEST(ImpalaAsync, SavingTheSamplerPausesTheActorsAndTrainingGoesOn) {
   test::AsyncTestWorld world(Overrides{{"impala.train_batch_size", "100"}});
   test::ScratchDir dir;
