@@ -73,6 +73,16 @@ struct AlgorithmEntry {
   std::function<void(config::Schema&)> declare_keys;
   std::function<std::unique_ptr<Algorithm>(const TrainContext&)> make;
   std::string origin;
+  // The OS threads beyond its caller's that a run of CONFIG starts when TrainContext::threads
+  // is THREADS (at most THREADS - 1); empty: none, all its parallel work is TBB tasks. A
+  // sweep takes them off the threads of its shared arena, so that they never oversubscribe.
+  std::function<int(const config::Config& config, int threads)> extra_threads;
+  // Its training time per agent step relative to ppo's, about: for a sweep to start its
+  // longest cells first. The built-ins' are the single-thread run times of the paper-quick
+  // learning-curve sweep's cells (README, "Sweeps: one arena for every cell"): ppo 30.7 s,
+  // ppo-large 212 s, ppo-lstm 546 s, a2c 8.7 s, appo 7.3 s, impala 7.0 s, mappo 30.3 s for
+  // about 200 k agent steps. Never changes a result.
+  double relative_cost = 1.0;
 };
 
 }  // namespace uavmarl

@@ -7,13 +7,14 @@
 //
 // The host passes its API version; the plug-in registers only when they agree and always
 // returns its own, so a stale plug-in is reported instead of crashing. Version 2:
-// AlgorithmEntry gained key_section (core/algorithm.h).
+// AlgorithmEntry gained key_section (core/algorithm.h). Version 3: AlgorithmEntry gained
+// extra_threads and relative_cost, TrainContext threads (a sweep's thread budgets).
 #pragma once
 
 #include "core/registry.h"
 
 namespace uavmarl {
-inline constexpr int kPluginApiVersion = 2;
+inline constexpr int kPluginApiVersion = 3;
 inline constexpr const char* kPluginEntrySymbol = "uavmarl_plugin_register";
 }  // namespace uavmarl
 

@@ -116,7 +116,9 @@ void register_a2c(Registry& registry) {
                           "a2c",
                           declare_a2c_keys,
                           [](const TrainContext& c) { return std::make_unique<A2c>(c); },
-                          {}});
+                          {},
+                          nullptr,
+                          0.3});
 }
 
 }  // namespace uavmarl

@@ -25,7 +25,11 @@ void register_appo(Registry& registry) {
                           "appo",
                           declare_appo_keys,
                           [](const TrainContext& c) { return make_appo(c); },
-                          {}});
+                          {},
+                          [](const config::Config& config, int threads) {
+                            return actor_thread_count(config, threads);
+                          },
+                          0.25});
 }
 
 }  // namespace uavmarl

@@ -238,7 +238,11 @@ void register_impala(Registry& registry) {
                           "impala",
                           [](config::Schema& schema) { declare_impala_keys(schema, "impala"); },
                           [](const TrainContext& c) { return std::make_unique<Impala>(c); },
-                          {}});
+                          {},
+                          [](const config::Config& config, int threads) {
+                            return actor_thread_count(config, threads);
+                          },
+                          0.25});
 }
 
 }  // namespace uavmarl

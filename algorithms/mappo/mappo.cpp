@@ -30,7 +30,9 @@ void register_mappo(Registry& registry) {
          variant.obs_normalize = c.config.get_bool("mappo.obs_normalize");
          return std::make_unique<Ppo>(c, variant);
        },
-       {}});
+       {},
+       nullptr,
+       1.0});
 }
 
 }  // namespace uavmarl

@@ -276,7 +276,9 @@ void register_ppo(Registry& registry) {
          variant.obs_normalize = c.config.get_bool("ppo.obs_normalize");
          return std::make_unique<Ppo>(c, variant);
        },
-       {}});
+       {},
+       nullptr,
+       1.0});
   registry.add_algorithm({"ppo-large",
                           "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
                           "ppo_large",
@@ -299,7 +301,9 @@ void register_ppo(Registry& registry) {
                             variant.obs_normalize = c.config.get_bool("ppo_large.obs_normalize");
                             return std::make_unique<Ppo>(c, variant);
                           },
-                          {}});
+                          {},
+                          nullptr,
+                          7.0});
 }
 
 }  // namespace uavmarl

@@ -258,7 +258,9 @@ void register_ppo_lstm(Registry& registry) {
                           "ppo_lstm",
                           declare_ppo_lstm_keys,
                           [](const TrainContext& c) { return std::make_unique<PpoLstm>(c); },
-                          {}});
+                          {},
+                          nullptr,
+                          18.0});
 }
 
 }  // namespace uavmarl

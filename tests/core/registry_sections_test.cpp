@@ -18,7 +18,9 @@ AlgorithmEntry entry_declaring(std::string section, std::string key) {
           std::move(section),
           [key](config::Schema& schema) { schema.add(config::real_key(key, 1.0, "", "x")); },
           nullptr,
-          {}};
+          {},
+          nullptr,
+          1.0};
 }
 
 std::string refusal(AlgorithmEntry entry) {
