@@ -63,8 +63,8 @@ EvalJobResult run_eval_job(const EvalJob& job) {
 
   const EvaluationOptions options =
       evaluation_options(config, result.policy, job.stop, job.progress);
-  result.eval =
-      run_with_threads(job.threads, [&] { return evaluate(env, scenario, make_policy, options); });
+  result.eval = run_in_arena(job.arena, job.threads,
+                             [&] { return evaluate(env, scenario, make_policy, options); });
   if (job.progress) job.progress->finish();
   if (result.eval.interrupted) {
     result.end = JobEnd::kInterrupted;

@@ -11,6 +11,7 @@
 #include "core/config/config.h"
 #include "core/eval/evaluator.h"
 #include "core/exec/progress.h"
+#include "core/exec/threads.h"
 #include "core/io/atomic_file.h"
 #include "core/registry.h"
 #include "core/run/train_job.h"
@@ -25,7 +26,9 @@ struct EvalJob {
   // Empty: config::output_path for the policy's name.
   std::filesystem::path out_path;
   h5::ExistingFile existing = h5::ExistingFile::kRefuse;
-  int threads = 1;
+  int threads = 1;  // with kOwn, its arena's; recorded in the result file either way
+  // kShared: a sweep's cell, whose episodes run in the sweep's one arena (threads.h).
+  JobArena arena = JobArena::kOwn;
   const std::atomic<bool>* stop = nullptr;
   ProgressReporter* progress = nullptr;
 };

@@ -69,8 +69,8 @@ EvaluationResult final_evaluation(const RunPlan& plan, const Algorithm& algorith
   const PolicyFactory make_policy = [&](const PolicyContext& context) {
     return algorithm.make_policy(context.stochastic);
   };
-  return run_with_threads(plan.job.threads,
-                          [&] { return evaluate(plan.env, plan.scenario, make_policy, options); });
+  return run_in_arena(plan.job.arena, plan.job.threads,
+                      [&] { return evaluate(plan.env, plan.scenario, make_policy, options); });
 }
 
 // Trains from PROGRESS to the budget, then evaluates; OUT is the live file with its
@@ -101,8 +101,9 @@ TrainJobResult run_session(const RunPlan& plan, h5::AtomicOutputFile& out, Algor
   options.after_iteration = [&](const TrainProgress& p) {
     if (p.iterations % plan.train.checkpoint_every == 0) checkpoint();
   };
-  const TrainLoopResult loop = run_with_threads(
-      plan.job.threads, [&] { return run_training(algorithm, *curve, progress, options); });
+  const TrainLoopResult loop = run_in_arena(plan.job.arena, plan.job.threads, [&] {
+    return run_training(algorithm, *curve, progress, options);
+  });
   if (plan.job.progress) plan.job.progress->finish();
   result.progress = progress;
   const std::string resume_hint =

@@ -14,6 +14,7 @@
 #include "core/config/config.h"
 #include "core/eval/evaluator.h"
 #include "core/exec/progress.h"
+#include "core/exec/threads.h"
 #include "core/io/atomic_file.h"
 #include "core/registry.h"
 #include "core/train/trainer.h"
@@ -26,7 +27,10 @@ struct TrainJob {
   std::string command_line;
   std::filesystem::path out_path;  // NAME.h5
   h5::ExistingFile existing = h5::ExistingFile::kRefuse;
+  // The OS threads the run may hold (TrainContext::threads); with kOwn also its arena's.
   int threads = 1;
+  // kShared: a sweep's cell, whose TBB work runs in the sweep's one arena (threads.h).
+  JobArena arena = JobArena::kOwn;
   const std::atomic<bool>* stop = nullptr;
   ProgressReporter* progress = nullptr;
 };
