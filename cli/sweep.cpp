@@ -67,9 +67,10 @@ void print_list(const std::vector<const sweep::SweepCell*>& cells,
 
 struct Timing {
   double wall_s = 0.0;
+  double cpu_s = 0.0;   // the process's CPU time while the cells ran
   double run_s = 0.0;   // the cells' job calls
   double work_s = 0.0;  // their episodes and training
-  int threads = 0;
+  int threads = 0;      // --threads
 };
 
 void print_report(const sweep::SweepRunResult& result,
@@ -91,12 +92,21 @@ void print_report(const sweep::SweepRunResult& result,
       result.count(sweep::CellEnd::kDone), result.count(sweep::CellEnd::kSkipped),
       result.count(sweep::CellEnd::kFailed), result.count(sweep::CellEnd::kInterrupted),
       result.count(sweep::CellEnd::kNotStarted));
-  const double ideal_s = timing.run_s / timing.threads;
+  // The overhead is the share of the threads' time the sweep left idle: wall time against
+  // the CPU time it used divided by its threads (a busy sweep keeps every thread at work
+  // until its end). TBB threads that spin while waiting for work count as busy, so this
+  // errs low by their spin. The cells' own run times, summed, no longer give the ideal
+  // once cells share threads (a cell helped by idle threads ends sooner, its run time counting
+  // one thread), so they are printed for reference only.
+  const double busy_s = timing.cpu_s / timing.threads;
   std::printf(
-      "timing: wall %.2f s, %d cells at once x %d threads; cells' own run time %.2f s in all "
-      "(episodes and training %.2f s); / %d threads = %.2f s; overhead %.1f%%\n",
-      timing.wall_s, result.concurrent_cells, result.threads_per_cell, timing.run_s, timing.work_s,
-      timing.threads, ideal_s, ideal_s > 0 ? 100.0 * (timing.wall_s / ideal_s - 1.0) : 0.0);
+      "timing: wall %.2f s on %d threads (%d cells at once, %d thread%s each, arena of %d); CPU "
+      "time %.2f s / %d threads = %.2f s; overhead %.1f%%; cells' own run time %.2f s in all "
+      "(episodes and training %.2f s)\n",
+      timing.wall_s, timing.threads, result.plan.concurrent_cells, result.plan.cell_threads,
+      result.plan.cell_threads == 1 ? "" : "s", result.plan.arena_threads, timing.cpu_s,
+      timing.threads, busy_s, busy_s > 0 ? 100.0 * (timing.wall_s / busy_s - 1.0) : 0.0,
+      timing.run_s, timing.work_s);
 }
 
 }  // namespace
@@ -165,7 +175,8 @@ int run_sweep(const Args& args) {
   summarise();
 
   Timing timing;
-  timing.threads = result.concurrent_cells * result.threads_per_cell;
+  timing.threads = threads;
+  timing.cpu_s = result.cpu_s;
   for (const sweep::CellOutcome& outcome : result.outcomes) {
     timing.run_s += outcome.run_s;
     timing.work_s += outcome.work_s;
