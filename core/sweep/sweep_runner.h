@@ -2,10 +2,11 @@
 // learning cell run_train_job or resume_train_job), up to --threads at once, in one TBB
 // arena shared by every cell (nested parallelism): each running cell holds one of its
 // threads, and the threads no cell holds (a cell ended and none is left to start) take
-// the running cells' parallel work (TBB work stealing), so a long last cell no longer runs
-// on one thread while the other cores idle. Each cell runs isolated (threads.h,
-// JobArena::kShared): while it waits for its own parallel work it never picks up another
-// cell's. Results do not depend on the sharing, only the speed does: an algorithm's run is
+// the running cells' parallel work (TBB work stealing), so a long last cell's parallel work
+// (environment steps, minibatch shards, evaluation episodes) no longer waits for one thread
+// while the other cores idle; its serial parts still run on one. Each cell runs isolated
+// (threads.h, JobArena::kShared): while it waits for its own parallel work it never picks up
+// another cell's. Results do not depend on the sharing, only the speed does: an algorithm's run is
 // a pure function of its configuration and seed, whatever its thread count.
 //
 // The asynchronous actors of IMPALA and APPO (train.deterministic = false) stay OS threads,
