@@ -183,43 +183,8 @@ TEST(Bf16Passes, LayerTakingABf16InputGivesTheBitsOfRoundingItself) {
   EXPECT_THROW(given.forward(x.leftCols(batch - 1), &x16), std::invalid_argument);
 }
 
-// A layer whose inner size is not a multiple of 32 (the paper's 48 observations; 37) pads
-// W and its input with zeros for the forward product (dense.cpp): y, dW and dX stay within
-// the rounding bound of the fp32 layer's (precision_test.cpp: 2.1 u (|A| |B|) per entry).
-TEST(Bf16Passes, PaddedInnerSizeStaysWithinTheRoundingBound) {
-  SKIP_WITHOUT_BF16();
-  constexpr double kBound = 2.1 / 256;
-  for (const Index in : {Index{48}, Index{37}}) {
-    const Index out = 64, batch = 40;
-    ParameterSet<float> params;
-    Dense<float> f32(params, "f", in, out, Activation::kIdentity, true);
-    Dense<float> bf16(params, "b", in, out, Activation::kIdentity, true, Precision::kBf16);
-    f32.weight().value = random_float(out, in, 14);
-    f32.bias().value = random_float(out, 1, 15);
-    bf16.weight().value = f32.weight().value;
-    bf16.bias().value = f32.bias().value;
-    const Matrix<float> x = random_float(in, batch, 16), g = random_float(out, batch, 17);
-    const Matrix<double> w_abs = f32.weight().value.cast<double>().cwiseAbs();
-    const Matrix<double> x_abs = x.cast<double>().cwiseAbs(), g_abs = g.cast<double>().cwiseAbs();
-    params.zero_grad();
-    const Matrix<double> y32 = f32.forward(x).cast<double>();
-    const Matrix<double> y16 = bf16.forward(x).cast<double>();
-    f32.backward(g);
-    bf16.backward(g);
-    auto within = [](const Matrix<double>& got, const Matrix<double>& want,
-                     const Matrix<double>& bound) {
-      return ((got - want).cwiseAbs().array() <= bound.array() + 1e-4).all();
-    };
-    EXPECT_TRUE(within(y16, y32, kBound * w_abs * x_abs)) << in;
-    EXPECT_TRUE(within(bf16.weight().grad.cast<double>(), f32.weight().grad.cast<double>(),
-                       kBound * g_abs * x_abs.transpose()))
-        << in;
-    EXPECT_TRUE(within(bf16.input_grad().cast<double>(), f32.input_grad().cast<double>(),
-                       kBound * w_abs.transpose() * g_abs))
-        << in;
-    EXPECT_NE(y16, y32) << in << ": not rounded to bf16?";
-  }
-}
+// The padded inner sizes (48, 37) are checked against fp32 by precision_test.cpp
+// (Bf16Dense.ForwardAndBackwardWithinTheRoundingBound).
 
 }  // namespace
 }  // namespace uavmarl::nn

@@ -141,37 +141,47 @@ TEST(Bf16Gemm, EveryTranspositionWithinTheRoundingBound) {
   }
 }
 
-// A linear dense layer (the rounding bound holds element by element): y, dW, db and dX.
+// A linear dense layer (the rounding bound holds element by element): y, dW, db and dX; at
+// 512 inputs, and at inner sizes that are not multiples of 32 (the paper's 48 observations,
+// and 37), whose W and input the bf16 forward pads with zeros (dense.cpp).
 TEST(Bf16Dense, ForwardAndBackwardWithinTheRoundingBound) {
   SKIP_WITHOUT_BF16();
-  const Index in = 512, out = 256, batch = 128;
-  ParameterSet<float> params;
-  Dense<float> f32(params, "d", in, out, Activation::kIdentity, true);
-  Dense<float> bf16(params, "e", in, out, Activation::kIdentity, true, Precision::kBf16);
-  f32.weight().value = random_float(out, in, 4);
-  f32.bias().value = random_float(out, 1, 5);
-  bf16.weight().value = f32.weight().value;
-  bf16.bias().value = f32.bias().value;
-  const Matrix<float> x = random_float(in, batch, 6), g = random_float(out, batch, 7);
-  const Matrix<double> w_abs = f32.weight().value.cast<double>().cwiseAbs();
-  const Matrix<double> x_abs = x.cast<double>().cwiseAbs(), g_abs = g.cast<double>().cwiseAbs();
-  params.zero_grad();
-  const Matrix<double> y32 = f32.forward(x).cast<double>();
-  const Matrix<double> y16 = bf16.forward(x).cast<double>();
-  f32.backward(g);
-  bf16.backward(g);
-  auto within = [](const Matrix<double>& got, const Matrix<double>& want,
-                   const Matrix<double>& bound) {
-    return ((got - want).cwiseAbs().array() <= bound.array() + 1e-4).all();
+  struct Case {
+    Index in, out, batch;
+    std::uint64_t seed;
   };
-  // fp32's own error is far below the bound (2^-24 per term), so compare against it.
-  EXPECT_TRUE(within(y16, y32, kBf16Bound * w_abs * x_abs));
-  EXPECT_TRUE(within(bf16.weight().grad.cast<double>(), f32.weight().grad.cast<double>(),
-                     kBf16Bound * g_abs * x_abs.transpose()));
-  EXPECT_TRUE(within(bf16.input_grad().cast<double>(), f32.input_grad().cast<double>(),
-                     kBf16Bound * w_abs.transpose() * g_abs));
-  EXPECT_EQ(bf16.bias().grad, f32.bias().grad);  // a sum, not a product: fp32 in both
-  EXPECT_NE(y16, y32);
+  for (const Case c : {Case{512, 256, 128, 4}, Case{48, 64, 40, 14}, Case{37, 64, 40, 24}}) {
+    ParameterSet<float> params;
+    Dense<float> f32(params, "d", c.in, c.out, Activation::kIdentity, true);
+    Dense<float> bf16(params, "e", c.in, c.out, Activation::kIdentity, true, Precision::kBf16);
+    f32.weight().value = random_float(c.out, c.in, c.seed);
+    f32.bias().value = random_float(c.out, 1, c.seed + 1);
+    bf16.weight().value = f32.weight().value;
+    bf16.bias().value = f32.bias().value;
+    const Matrix<float> x = random_float(c.in, c.batch, c.seed + 2);
+    const Matrix<float> g = random_float(c.out, c.batch, c.seed + 3);
+    const Matrix<double> w_abs = f32.weight().value.cast<double>().cwiseAbs();
+    const Matrix<double> x_abs = x.cast<double>().cwiseAbs(), g_abs = g.cast<double>().cwiseAbs();
+    params.zero_grad();
+    const Matrix<double> y32 = f32.forward(x).cast<double>();
+    const Matrix<double> y16 = bf16.forward(x).cast<double>();
+    f32.backward(g);
+    bf16.backward(g);
+    auto within = [](const Matrix<double>& got, const Matrix<double>& want,
+                     const Matrix<double>& bound) {
+      return ((got - want).cwiseAbs().array() <= bound.array() + 1e-4).all();
+    };
+    // fp32's own error is far below the bound (2^-24 per term), so compare against it.
+    EXPECT_TRUE(within(y16, y32, kBf16Bound * w_abs * x_abs)) << c.in;
+    EXPECT_TRUE(within(bf16.weight().grad.cast<double>(), f32.weight().grad.cast<double>(),
+                       kBf16Bound * g_abs * x_abs.transpose()))
+        << c.in;
+    EXPECT_TRUE(within(bf16.input_grad().cast<double>(), f32.input_grad().cast<double>(),
+                       kBf16Bound * w_abs.transpose() * g_abs))
+        << c.in;
+    EXPECT_EQ(bf16.bias().grad, f32.bias().grad) << c.in;  // a sum, not a product: fp32 in both
+    EXPECT_NE(y16, y32) << c.in << ": not rounded to bf16?";
+  }
 }
 
 struct Net {
