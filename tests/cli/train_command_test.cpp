@@ -105,6 +105,27 @@ INSTANTIATE_TEST_SUITE_P(Signals, TrainResume, ::testing::Values(SIGINT, SIGTERM
                                                                       : "Sigkill");
                          });
 
+// The normalisers' running moments are learner state too: with ppo.obs_normalize and
+// ppo.vf_normalize a resumed run still gives the uninterrupted run's bits.
+TEST(TrainResumeWithNormalisers, GivesTheBitsOfAnUninterruptedRun) {
+  const std::string run_args = kRun + " --ppo.obs_normalize --ppo.vf_normalize";
+  test::ScratchDir dir;
+  const auto whole = test::run_uavmarl("train " + run_args + " --out whole.h5", dir.path());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  {
+    test::BackgroundRun run("train " + run_args + " --out cut.h5 --threads 2", dir.path());
+    ASSERT_TRUE(run.wait_until([&] { return checkpoint_iteration(dir.file("cut.h5")) >= 6; }, 60s))
+        << "the run ended before its 6th iteration's checkpoint";
+    EXPECT_EQ(run.signal_and_wait(SIGINT), 130);
+  }
+  const int64_t at = checkpoint_iteration(dir.file("cut.h5"));
+  ASSERT_GE(at, 6);
+  ASSERT_LT(at, 40) << "the signal came too late to test anything";
+  const auto resumed = test::run_uavmarl("train --resume cut.h5 --threads 1 --quiet", dir.path());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_run(dir.file("whole.h5"), dir.file("cut.h5"));
+}
+
 TEST(TrainCommand, CheckpointsEveryNIterationsIntoTheirOwnFile) {
   test::ScratchDir dir;
   {
