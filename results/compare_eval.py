@@ -9,12 +9,17 @@ has much less spread than either metric: the paired 95% interval of the mean dif
 decides "A beats B" where the two separate intervals overlap.
 
 Prints, for each metric, A's mean, B's mean, the mean of the per-episode differences A - B
-and its 95% interval (normal approximation, 1.96 standard errors), over the episodes where
-both values are defined (per-class on-time rates are NaN in an episode that created no task
-of the class).
+and its 95% interval (normal approximation, 1.96 standard errors), all over the episodes
+where both values are defined (per-class on-time rates are NaN in an episode that created
+no task of the class), so that A - B is the difference of the two means shown.
+
+The two evaluations must be of one world: the environment's keys of their stored
+configurations (sections grid, scenario, fleet, uav, tasks, clinic, comm, reward, mission)
+must be equal where both files have them (a key newer than one file is not compared); the
+policies may differ in anything else, their observation keys (obs.*) included.
 
 Exit codes: 0 on success; 2 for a missing or unreadable file, a file without
-/eval/episodes, files whose episode seeds differ, or an unknown metric.
+/eval/episodes, files whose episode seeds or environments differ, or an unknown metric.
 Needs Debian's python3-h5py and python3-numpy (scripts/setup.sh).
 """
 
@@ -24,19 +29,35 @@ import pathlib
 import sys
 
 import numpy as np
-from result_file import UsageError, exit_code_of, open_result
+from result_file import UsageError, exit_code_of, open_result, read_config
 
 DEFAULT_METRICS = ["success", "mission_time_s", "delivered", "deaths", "on_time_rate_critical",
                    "on_time_rate_urgent", "on_time_rate_standard", "episode_return"]
 Z_95 = 1.96
+# The sections of the stored configuration that describe the world (core/env/env_keys.cpp);
+# obs.* only says what a learned policy sees, so two policies may differ there.
+ENVIRONMENT_SECTIONS = ["grid", "scenario", "fleet", "uav", "tasks", "clinic", "comm", "reward",
+                        "mission"]
 
 
 def read_episodes(path):
-    """/eval/episodes of PATH as a structured numpy array."""
+    """(/eval/episodes of PATH as a structured numpy array, its environment's keys)."""
     with open_result(path) as file:
         if "eval/episodes" not in file:
             raise UsageError(f"{path}: no /eval/episodes (not a result of uavmarl eval or train?)")
-        return file["eval/episodes"][()]
+        try:
+            config = read_config(file)
+        except KeyError as error:
+            raise UsageError(f"{path}: {error}") from error
+        environment = {f"{section}.{key}": value
+                       for section in ENVIRONMENT_SECTIONS if config.has_section(section)
+                       for key, value in config.items(section)}
+        return file["eval/episodes"][()], environment
+
+
+def environment_differences(a, b):
+    """'key: A vs B' for every environment key both files have and whose values differ."""
+    return [f"{key}: {a[key]} vs {b[key]}" for key in sorted(set(a) & set(b)) if a[key] != b[key]]
 
 
 def paired_difference(a, b):
@@ -59,9 +80,13 @@ def comparison_rows(a, b, metrics):
             if metric not in episodes.dtype.names:
                 raise UsageError(f"no metric '{metric}' in the episodes of {name}; allowed: "
                                  + ", ".join(episodes.dtype.names))
-        mean, half, n = paired_difference(a[metric], b[metric])
-        rows.append((metric, float(np.nanmean(a[metric])), float(np.nanmean(b[metric])), mean,
-                     half, n))
+        x = np.asarray(a[metric], dtype=float)
+        y = np.asarray(b[metric], dtype=float)
+        defined = ~(np.isnan(x) | np.isnan(y))
+        mean, half, n = paired_difference(x[defined], y[defined])
+        mean_a = float(np.mean(x[defined])) if n else math.nan
+        mean_b = float(np.mean(y[defined])) if n else math.nan
+        rows.append((metric, mean_a, mean_b, mean, half, n))
     return rows
 
 
@@ -75,8 +100,14 @@ def format_rows(rows):
 
 
 def run(path_a, path_b, metrics):
-    a = read_episodes(path_a)
-    b = read_episodes(path_b)
+    a, world_a = read_episodes(path_a)
+    b, world_b = read_episodes(path_b)
+    differences = environment_differences(world_a, world_b)
+    if differences:
+        raise UsageError(f"{path_a} and {path_b} were evaluated in different worlds ("
+                         + "; ".join(differences[:5])
+                         + (f"; and {len(differences) - 5} more" if len(differences) > 5 else "")
+                         + "); compare evaluations of the same environment keys")
     if a.shape != b.shape or not np.array_equal(a["seed"], b["seed"]):
         raise UsageError(f"{path_a} and {path_b} did not play the same episodes (their episode "
                          f"seeds differ: {a.shape[0]} and {b.shape[0]} episodes); evaluate both "

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/error.h"
+
 namespace uavmarl {
 
 ObsNormalizer::ObsNormalizer(int size)
@@ -72,8 +74,9 @@ void ObsNormalizer::apply(const nn::ConstMatrixRef<float>& in, nn::MatrixRef<flo
 
 void ObsNormalizer::set_state(const State& state) {
   if (state.mean.size() != mean_.size() || state.m2.size() != m2_.size()) {
-    throw std::invalid_argument("observation normaliser of " + std::to_string(state.mean.size()) +
-                                " features, expected " + std::to_string(mean_.size()));
+    throw RunError("observation normaliser of " + std::to_string(state.mean.size()) +
+                   " features (and " + std::to_string(state.m2.size()) + " variances), expected " +
+                   std::to_string(mean_.size()));
   }
   count_ = state.count;
   mean_ = state.mean;

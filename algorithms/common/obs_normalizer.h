@@ -34,7 +34,8 @@ class ObsNormalizer {
   // OUT may alias IN.
   void apply(const nn::ConstMatrixRef<float>& in, nn::MatrixRef<float> out) const;
 
-  // The running moments, for checkpoints; set_state() also freezes.
+  // The running moments, for checkpoints; set_state() also freezes, and throws RunError
+  // for a state of another width (a damaged checkpoint).
   struct State {
     double count = 0;
     std::vector<double> mean, m2;

@@ -4,10 +4,10 @@
 // holds the paper's overrides (hidden 512-256-128).
 //
 // Each PPO variant has its keys under its own section: `ppo.*` for `ppo`, `mappo.*` for
-// `mappo` (the same defaults), `ppo_large.*` and `ppo_lstm.*` (RLlib's values, with their
-// own hidden sizes: a shared trunk needs the value error clamped). A key then means one
-// thing in a result file's stored configuration, and tuning one variant never changes
-// another.
+// `mappo` (the same defaults), `ppo_large.*` (the same defaults with its own trunk, its
+// critic's targets normalised) and `ppo_lstm.*` (RLlib's values, with its own hidden sizes).
+// A key then means one thing in a result file's stored configuration, and tuning one
+// variant never changes another.
 #pragma once
 
 #include <cstdint>
@@ -43,17 +43,13 @@ struct PpoConfig {
   std::vector<int> hidden = {256, 256};  // tanh hidden layers of actor and critic
 };
 
-// RLlib's PPOConfig values: ppo-large's defaults (on a shared trunk the unclamped value
-// loss of PpoConfig{} swamps the policy: ppo-large no longer learned the tiny world), and
-// what the preset rllib-defaults sets.
+// RLlib's PPOConfig values: ppo-lstm's defaults, and what the preset rllib-defaults sets.
 PpoConfig rllib_ppo_defaults();
 
 // The keys of the variant whose section is SECTION ("ppo", "ppo_large"), with DEFAULTS;
 // HIDDEN_HELP describes its network.
 void declare_ppo_keys(config::Schema& schema, const std::string& section, const PpoConfig& defaults,
                       const std::string& hidden_help);
-// Steps per environment per iteration: ppo.rollout_fragment_length, or RLlib's "auto",
-// train_batch_size / environments (counted as train.count_steps_by), at least 1.
 // SECTION.vf_normalize: the critic learns value targets standardised by their running
 // moments (algorithms/common/value_normalizer.h). Not an RLlib key; mappo turns it on.
 void declare_vf_normalize_key(config::Schema& schema, const std::string& section, bool default_on);
@@ -63,6 +59,8 @@ void declare_vf_normalize_key(config::Schema& schema, const std::string& section
 // default as in RLlib.
 void declare_obs_normalize_key(config::Schema& schema, const std::string& section);
 
+// Steps per environment per iteration: ppo.rollout_fragment_length, or RLlib's "auto",
+// train_batch_size / environments (counted as train.count_steps_by), at least 1.
 int ppo_fragment_length(const PpoConfig& config, const TrainSettings& train, int fleet_size);
 
 PpoConfig ppo_config_from(const config::Config& config, const std::string& section);

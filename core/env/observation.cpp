@@ -1,5 +1,6 @@
 // The observation of one UAV (core/env/RULES.md section 7), written straight into the
-// caller's buffer: float32, coordinates divided by the grid size. Layout:
+// caller's buffer: float32, coordinates divided by the grid size (offsets too, unless
+// obs.offsets = steps gives them in cells). Layout:
 //   own (5) | others 3 x (N-1) | k pending tasks 9 x k | held task (6) | nearest depot (2) |
 //   nearest clinic (2) | global (3) | mission progress (1, with obs.mission_progress) |
 //   depot flag (1, with obs.depot_flag)

@@ -196,11 +196,20 @@ ThreadPlan plan_threads(int threads, int cells,
 
 double estimated_cost(const SweepCell& cell, const Registry& registry) {
   if (cell.kind != CellKind::kLearning) return 0.0;
-  const TrainSettings train = train_settings_from(cell.config);
+  // Planning must not end the sweep: a cell whose settings do not read fails later, in
+  // run_cell, as that cell alone, and here only loses its place in the order.
+  TrainSettings train;
+  try {
+    train = train_settings_from(cell.config);
+  } catch (const std::exception&) {
+    return 0.0;
+  }
   const double agent_steps = train.count_steps_by == StepCount::kAgentSteps
                                  ? static_cast<double>(train.budget_steps)
                                  : static_cast<double>(train.budget_steps) * cell.fleet_size;
-  return registry.algorithm(cell.algorithm).relative_cost * agent_steps;
+  return registry.has_algorithm(cell.algorithm)
+             ? registry.algorithm(cell.algorithm).relative_cost * agent_steps
+             : 0.0;
 }
 
 std::vector<size_t> start_order(const std::vector<const SweepCell*>& cells,
@@ -244,8 +253,12 @@ SweepRunResult run_cells(const std::vector<const SweepCell*>& cells,
       plan_threads(options.threads, static_cast<int>(order.size()), [&](size_t k, int budget) {
         const SweepCell& cell = *cells[order[k]];
         if (cell.kind != CellKind::kLearning) return 0;
-        const AlgorithmEntry& entry = options.registry->algorithm(cell.algorithm);
-        return entry.extra_threads ? entry.extra_threads(cell.config, budget) : 0;
+        try {  // as estimated_cost: a cell that cannot say fails in run_cell, alone
+          const AlgorithmEntry& entry = options.registry->algorithm(cell.algorithm);
+          return entry.extra_threads ? entry.extra_threads(cell.config, budget) : 0;
+        } catch (const std::exception&) {
+          return 0;
+        }
       });
   const ThreadPlan& plan = result.plan;
 

@@ -10,6 +10,33 @@
 #include "core/io/group.h"
 
 namespace uavmarl {
+namespace {
+
+// The keys that decide what each float of an observation means. A policy evaluated with
+// other values would read inputs of another meaning, even where their count happens to
+// fit its network (obs.offsets changes no size at all), so they must match.
+constexpr const char* kObservationKeys[] = {
+    "fleet.size", "obs.pending_tasks", "obs.mission_progress", "obs.depot_flag", "obs.offsets"};
+
+void check_observation_keys(const std::string& path, const config::Config& stored,
+                            const EnvConfig& env) {
+  config::Config current(stored.schema());
+  set_env_keys(current, env);
+  std::string differences, fix;
+  for (const char* key : kObservationKeys) {
+    const std::string trained = stored.get_text(key), here = current.get_text(key);
+    if (trained == here) continue;
+    differences += std::string(differences.empty() ? "" : ", ") + key + " = " + trained +
+                   " (here: " + here + ")";
+    fix += std::string(" --") + key + " " + trained;
+  }
+  if (!differences.empty()) {
+    throw UsageError("--checkpoint: '" + path + "' was trained with " + differences +
+                     ", which set what its observations mean; evaluate it with the same:" + fix);
+  }
+}
+
+}  // namespace
 
 LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& registry,
                                  const config::Schema& schema, const EnvConfig& env,
@@ -36,6 +63,7 @@ LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& regist
   if (!precision.empty() && schema.contains("nn.precision")) {
     stored.set("nn.precision", precision, "the evaluating command");
   }
+  check_observation_keys(path, stored, env);
   LoadedCheckpoint loaded;
   loaded.algorithm = h5::read_string_attr(file, "algorithm");
   const AlgorithmEntry& entry = registry.algorithm(loaded.algorithm);
@@ -43,15 +71,9 @@ LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& regist
   try {
     loaded.trained->load(h5::open_group(file, "train/checkpoint"));
   } catch (const UsageError& e) {
-    // Say what it was trained on: most often the fleet size (or an obs.* key) differs.
-    const EnvConfig trained = env_config_from(stored);
     throw UsageError("--checkpoint: '" + path + "' does not fit this configuration (" +
                      std::to_string(env.fleet_size) + " UAVs, observations of " +
-                     std::to_string(Env::observation_size(env)) + " values; it was trained with " +
-                     std::to_string(trained.fleet_size) + " UAVs and observations of " +
-                     std::to_string(Env::observation_size(trained)) +
-                     " values: pass the environment keys it was trained with, e.g. --fleet " +
-                     std::to_string(trained.fleet_size) + "): " + e.what());
+                     std::to_string(Env::observation_size(env)) + " values): " + e.what());
   } catch (const RunError& e) {
     throw UsageError("--checkpoint: '" + path + "' is damaged or incomplete: " + e.what());
   }

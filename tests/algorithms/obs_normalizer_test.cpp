@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algorithms/common/obs_normalizer.h"
+#include "core/error.h"
 #include "core/random/rng.h"
 
 namespace uavmarl {
@@ -104,7 +105,7 @@ TEST(ObsNormalizer, StateRoundTripsToTheSameScale) {
   norm.apply(batch, a);
   copy.apply(batch, b);
   EXPECT_EQ(a, b);
-  EXPECT_THROW(ObsNormalizer(4).set_state(norm.state()), std::invalid_argument);
+  EXPECT_THROW(ObsNormalizer(4).set_state(norm.state()), RunError);
 }
 
 }  // namespace

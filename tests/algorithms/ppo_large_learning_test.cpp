@@ -12,6 +12,9 @@
 // Normalised targets keep the error near 1, so the weight stays 1.0 (seeds 5 and 6: 100%).
 #include <gtest/gtest.h>
 
+#include "core/io/attribute.h"
+#include "core/io/file.h"
+#include "core/io/group.h"
 #include "core/io/table_io.h"
 #include "tests/algorithms/tiny_world.h"
 
@@ -44,6 +47,36 @@ TEST(PpoLargeLearning, BeatsRandomClearlyOnTheTinyWorld) {
                                        dir.path());
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(test::eval_summary(dir.file("again.h5"), "episode_return_mean"), v.learned_return);
+}
+
+// A checkpoint written before ppo_large.vf_normalize existed stores a configuration without
+// the key, which now defaults to true, and no normaliser moments: it was trained without
+// normalisation and must still load and play as trained.
+TEST(PpoLargeCheckpoint, FromBeforeValueNormalisationStillLoads) {
+  test::ScratchDir dir;
+  const auto trained = test::run_uavmarl(
+      "train " + test::kTinyWorld + " " + kTinyPpoLarge +
+          " --ppo_large.vf_normalize false --train.env_steps 4000 --episodes 10 --seed 5 --quiet "
+          "--out old.h5",
+      dir.path());
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  {
+    auto file = h5::File::open_read_write(dir.file("old.h5"));
+    std::string config = h5::read_string_attr(file, "config");
+    const size_t section = config.find("[ppo_large]");
+    const std::string line = "vf_normalize = false\n";
+    const size_t at = config.find(line, section);
+    ASSERT_NE(at, std::string::npos) << config.substr(section, 2000);
+    config.erase(at, line.size());
+    h5::write_string_attr(file, "config", config);
+    ASSERT_FALSE(h5::has_attr(h5::open_group(file, "train/checkpoint"), "value_norm_count"));
+  }
+  const auto again = test::run_uavmarl("eval --checkpoint old.h5 " + test::kTinyWorld +
+                                           " --episodes 10 --seed 5 --quiet --out again.h5",
+                                       dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(test::eval_summary(dir.file("again.h5"), "episode_return_mean"),
+            test::eval_summary(dir.file("old.h5"), "episode_return_mean"));
 }
 
 }  // namespace

@@ -64,10 +64,18 @@ TEST(PpoLearning, BeatsRandomClearlyOnTheTinyWorld) {
   const auto other_fleet = test::run_uavmarl(
       "eval --checkpoint ppo.h5 " + kTinyWorld + " --fleet 3 --quiet --out x.h5", dir.path());
   EXPECT_EQ(other_fleet.exit_code, 2);
-  EXPECT_NE(other_fleet.output.find("actor/0/weight"), std::string::npos) << other_fleet.output;
-  EXPECT_NE(other_fleet.output.find("it was trained with 2 UAVs"), std::string::npos)
+  EXPECT_NE(other_fleet.output.find("was trained with fleet.size = 2 (here: 3)"),
+            std::string::npos)
       << other_fleet.output;  // and says how to fit it
-  EXPECT_NE(other_fleet.output.find("--fleet 2"), std::string::npos) << other_fleet.output;
+  EXPECT_NE(other_fleet.output.find("--fleet.size 2"), std::string::npos) << other_fleet.output;
+  // An observation key that changes no size at all is refused just the same.
+  const auto other_unit = test::run_uavmarl(
+      "eval --checkpoint ppo.h5 " + kTinyWorld + " --obs.offsets steps --quiet --out w.h5",
+      dir.path());
+  EXPECT_EQ(other_unit.exit_code, 2);
+  EXPECT_NE(other_unit.output.find("obs.offsets = grid (here: steps)"), std::string::npos)
+      << other_unit.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("w.h5")));
   const auto not_trained =
       test::run_uavmarl("eval --checkpoint random.h5 --quiet --out y.h5", dir.path());
   EXPECT_EQ(not_trained.exit_code, 2);
@@ -117,8 +125,8 @@ TEST(PpoTraining, VfNormalizeKeepsRunningMomentsOnlyWhenOn) {
 // beat random by PPO's own margins.
 TEST(PpoLearning, WithObservationNormalisationBeatsRandomClearly) {
   test::ScratchDir dir;
-  const test::VersusRandom v = test::train_versus_random(
-      dir, kTinyPpo + " --ppo.obs_normalize --train.env_steps 120000");
+  const test::VersusRandom v =
+      test::train_versus_random(dir, kTinyPpo + " --ppo.obs_normalize --train.env_steps 120000");
   EXPECT_GT(v.learned_return, v.random_return + 300.0)
       << v.learned_return << " vs " << v.random_return;
   EXPECT_GT(v.learned_success, v.random_success + 0.5)

@@ -68,11 +68,12 @@ TEST(PpoLstmLearning, BeatsRandomClearlyOnTheTinyWorld) {
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"), lstm_return);
 
-  // Another fleet size changes the observation, so the trunk's first weight does not fit.
+  // Another fleet size changes the observation: refused, naming the key.
   const auto other_fleet = test::run_uavmarl(
       "eval --checkpoint lstm.h5 " + kTinyWorld + " --fleet 3 --quiet --out x.h5", dir.path());
   EXPECT_EQ(other_fleet.exit_code, 2);
-  EXPECT_NE(other_fleet.output.find("trunk/0/weight"), std::string::npos) << other_fleet.output;
+  EXPECT_NE(other_fleet.output.find("fleet.size = 2 (here: 3)"), std::string::npos)
+      << other_fleet.output;
 }
 
 TEST(PpoLstmLearning, SameSeedSameCurveWithOneOrTwoThreads) {

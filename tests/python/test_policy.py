@@ -160,7 +160,7 @@ class Checkpoints(unittest.TestCase):
             uavmarl.Policy.load(text)
 
     def test_a_checkpoint_refuses_another_world(self):
-        with self.assertRaisesRegex(ValueError, "does not fit this configuration \\(3 UAVs"):
+        with self.assertRaisesRegex(ValueError, "fleet.size = 2 \\(here: 3\\)"):
             uavmarl.Policy.load(self.paths["ppo"], support.tiny_config(fleet__size=3))
         policy = uavmarl.Policy.load(self.paths["ppo"])
         with self.assertRaisesRegex(ValueError, "built for 2 UAVs and observations of 30"):

@@ -1,7 +1,8 @@
 // results/compare_eval.py end to end on evaluations made by the real binary (the tiny
 // world): the paired difference of a metric is the difference of the two means where every
 // episode counts, a file compared with itself differs by exactly zero, and files of
-// different episode seeds, unknown metrics or missing files exit 2 naming the problem.
+// different episode seeds or environments, unknown metrics or missing files exit 2 naming
+// the problem.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -25,9 +26,11 @@ class CompareEval : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<ScratchDir>();
-    for (const char* run : {"--policy greedy --seed 5 --out greedy.h5",
-                            "--policy random --seed 5 --out random.h5",
-                            "--policy random --seed 6 --out other.h5"}) {
+    for (const char* run :
+         {"--policy greedy --seed 5 --out greedy.h5", "--policy random --seed 5 --out random.h5",
+          "--policy random --seed 6 --out other.h5",
+          "--policy random --seed 5 --fleet 3 --out three.h5",
+          "--policy greedy --seed 5 --obs.depot_flag --out flag.h5"}) {
       const auto r = test::run_uavmarl(
           "eval " + test::kTinyWorld + " --episodes 40 --quiet " + std::string(run), dir_->path());
       ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -55,16 +58,21 @@ TEST_F(CompareEval, PairedDifferenceOfAlwaysDefinedMetricsIsTheDifferenceOfMeans
 TEST_F(CompareEval, AFileComparedWithItselfDiffersByZero) {
   const auto r = run_compare("greedy.h5 greedy.h5 --metrics delivered,deaths", dir_->path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("| +0.0000 | [+0.0000, +0.0000] | 40 |"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("| +0.0000 | [+0.0000, +0.0000] | 40 |"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("| success |"), std::string::npos) << "only the metrics asked for";
 }
 
 TEST_F(CompareEval, RefusesWhatItCannotPair) {
   const auto seeds = run_compare("greedy.h5 other.h5", dir_->path());
   EXPECT_EQ(seeds.exit_code, 2) << seeds.output;
-  EXPECT_NE(seeds.output.find("did not play the same episodes"), std::string::npos)
-      << seeds.output;
+  EXPECT_NE(seeds.output.find("did not play the same episodes"), std::string::npos) << seeds.output;
+  const auto world = run_compare("greedy.h5 three.h5", dir_->path());
+  EXPECT_EQ(world.exit_code, 2) << world.output;
+  EXPECT_NE(world.output.find("different worlds (fleet.size: 2 vs 3)"), std::string::npos)
+      << world.output;
+  // What a policy observes is not the world: two policies may differ in obs.* keys.
+  const auto observed = run_compare("greedy.h5 flag.h5", dir_->path());
+  EXPECT_EQ(observed.exit_code, 0) << observed.output;
   const auto metric = run_compare("greedy.h5 random.h5 --metrics nonsense", dir_->path());
   EXPECT_EQ(metric.exit_code, 2) << metric.output;
   EXPECT_NE(metric.output.find("no metric 'nonsense'"), std::string::npos) << metric.output;
