@@ -83,6 +83,10 @@ PpoLstm::PpoLstm(const TrainContext& context)
   probe_c_.setZero(cell_, agents_);
   order_.resize(n);
   batch_.resize(obs_size_, cell_, config_.max_seq_len, chunks_per_minibatch_);
+  if (config_.vf_normalize) {
+    value_norm_.emplace();
+    normalized_targets_.resize(n);
+  }
   envs_.reset();
 }
 
@@ -111,7 +115,7 @@ std::span<const float> PpoLstm::chunk_c0(int k) const {
 
 void PpoLstm::sample(IterationStats& stats) {
   chunker_.begin_rollout();
-  rollout_.collect(envs_, *this, rng_, stats);
+  rollout_.collect(envs_, *this, rng_, stats, value_norm_ ? &*value_norm_ : nullptr);
 }
 
 // Every agent's step: the chunks that start here keep the state they start from, then
@@ -149,6 +153,10 @@ void PpoLstm::end_episode(int agent) {
 void PpoLstm::compute_advantages() {
   rollout_.compute_gae(config_.ppo.gamma, config_.ppo.lambda);
   rollout_.standardize_advantages();
+  if (value_norm_) {  // this batch's targets join the moments before the critic learns them
+    value_norm_->update(rollout_.value_targets());
+    value_norm_->normalize(rollout_.value_targets(), normalized_targets_);
+  }
 }
 
 void PpoLstm::learn(IterationStats& stats) {
@@ -191,7 +199,8 @@ void PpoLstm::learn_minibatch(std::span<const int> picked, RecurrentLossTerms& s
                        batch_.old_logp.data());
   gather_padded<float>(chunks, picked, fragment_, steps, 1, r.advantages().data(),
                        batch_.advantages.data());
-  gather_padded<float>(chunks, picked, fragment_, steps, 1, r.value_targets().data(),
+  gather_padded<float>(chunks, picked, fragment_, steps, 1,
+                       value_norm_ ? normalized_targets_.data() : r.value_targets().data(),
                        batch_.value_targets.data());
   chunk_mask(chunks, picked, steps, batch_.mask);
   for (size_t s = 0; s < picked.size(); ++s) {
@@ -216,6 +225,12 @@ void PpoLstm::save(h5::Location group) const {
   nn::save_adam_state(h5::require_group(group, "adam"), adam_);
   save_rng(group, "rng_state", rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
+  if (value_norm_) {
+    const ValueNormalizer::State norm = value_norm_->state();
+    h5::write_double_attr(group, "value_norm_count", norm.count);
+    h5::write_double_attr(group, "value_norm_mean", norm.mean);
+    h5::write_double_attr(group, "value_norm_m2", norm.m2);
+  }
 }
 
 void PpoLstm::load(h5::Location group) {
@@ -223,6 +238,11 @@ void PpoLstm::load(h5::Location group) {
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
   load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
+  if (value_norm_) {
+    value_norm_->set_state({h5::read_double_attr(group, "value_norm_count"),
+                            h5::read_double_attr(group, "value_norm_mean"),
+                            h5::read_double_attr(group, "value_norm_m2")});
+  }
 }
 
 void PpoLstm::save_recurrent_state(h5::Location group) const {

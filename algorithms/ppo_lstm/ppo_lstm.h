@@ -25,10 +25,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "algorithms/common/rollout.h"
 #include "algorithms/common/rollout_model.h"
+#include "algorithms/common/value_normalizer.h"
 #include "algorithms/ppo_lstm/lstm_actor_critic.h"
 #include "algorithms/ppo_lstm/ppo_lstm_config.h"
 #include "algorithms/ppo_lstm/recurrent_ppo_loss.h"
@@ -102,6 +104,11 @@ class PpoLstm final : public Algorithm, private RolloutModel {
   int cell_ = 0;
   int chunks_per_minibatch_ = 0;
   int64_t samples_ = 0;  // agents x fragment
+
+  // ppo_lstm.vf_normalize: the value targets' running moments, and this batch's targets
+  // normalised by them (what the critic regresses on).
+  std::optional<ValueNormalizer> value_norm_;
+  std::vector<float> normalized_targets_;
 
   Rollout rollout_;  // agent-major
   SequenceChunker chunker_;

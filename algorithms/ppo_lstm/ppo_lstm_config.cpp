@@ -28,16 +28,18 @@ const config::FieldBindings<PpoLstmConfig>& lstm_bindings() {
 }  // namespace
 
 void declare_ppo_lstm_keys(config::Schema& schema) {
-  // RLlib's values, as ppo-large: the LSTM and trunk are shared by policy and value, and
-  // the unclamped value loss of ppo's defaults swamps the policy there.
+  // RLlib's values: the LSTM and trunk are shared by policy and value, and the unclamped
+  // value loss of ppo's defaults swamps the policy there.
   declare_ppo_keys(schema, "ppo_lstm", rllib_ppo_defaults(),
                    "Hidden layer sizes of the dense trunk before the LSTM, comma-separated");
   lstm_bindings().declare(schema, "ppo_lstm", PpoLstmConfig{});
+  declare_vf_normalize_key(schema, "ppo_lstm", false);
 }
 
 PpoLstmConfig ppo_lstm_config_from(const config::Config& config) {
   PpoLstmConfig c = lstm_bindings().read(config, "ppo_lstm");
   c.ppo = ppo_config_from(config, "ppo_lstm");
+  c.vf_normalize = config.get_bool("ppo_lstm.vf_normalize");
   return c;
 }
 

@@ -6,6 +6,7 @@
 // LSTM's own:
 //   ppo_lstm.cell_size    256  RLlib lstm_cell_size: units of the LSTM's h and c
 //   ppo_lstm.max_seq_len   20  RLlib max_seq_len: steps per training chunk (truncated BPTT)
+// and ppo_lstm.vf_normalize (false), value-target normalisation as ppo's and mappo's.
 #pragma once
 
 #include "algorithms/ppo/ppo_config.h"
@@ -18,6 +19,7 @@ struct PpoLstmConfig {
   PpoConfig ppo;
   int cell_size = 256;
   int max_seq_len = 20;
+  bool vf_normalize = false;  // ppo_lstm.vf_normalize
 };
 
 // Declares ppo_lstm.*: the PPO keys and the two LSTM keys.

@@ -88,6 +88,36 @@ TEST(PpoLstmLearning, SameSeedSameCurveWithOneOrTwoThreads) {
   test::expect_same_curve_bits(dir, 4);
 }
 
+// ppo_lstm.vf_normalize (off by default): on, the checkpoint keeps the value targets'
+// running moments over every agent step, the run changes, its curve has the same bits with
+// 1 and 2 threads, and `eval --checkpoint` repeats its final evaluation.
+TEST(PpoLstmLearning, VfNormalizeKeepsRunningMomentsOnlyWhenOn) {
+  test::ScratchDir dir;
+  const std::string tiny = kTinyWorld + kTinyLstm + " --train.env_steps 4000 --episodes 5";
+  for (const char* threads : {"1", "2"}) {
+    const auto r = test::run_uavmarl("train " + tiny + " --ppo_lstm.vf_normalize --threads " +
+                                         threads + " --out t" + threads + ".h5",
+                                     dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  test::expect_same_curve_bits(dir, 2);
+  const auto plain = test::run_uavmarl("train " + tiny + " --out plain.h5", dir.path());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  auto on = h5::File::open_read_only(dir.file("t1.h5"));
+  auto off = h5::File::open_read_only(dir.file("plain.h5"));
+  EXPECT_EQ(h5::read_double_attr(h5::open_group(on, "train/checkpoint"), "value_norm_count"),
+            4000.0 * 2);  // agent steps: 2 UAVs
+  EXPECT_FALSE(h5::has_attr(h5::open_group(off, "train/checkpoint"), "value_norm_count"));
+  EXPECT_NE(summary(dir.file("t1.h5"), "episode_return_mean"),
+            summary(dir.file("plain.h5"), "episode_return_mean"));
+  const auto again = test::run_uavmarl(
+      "eval --checkpoint t1.h5 " + kTinyWorld + " --episodes 5 --seed 5 --quiet --out again.h5",
+      dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"),
+            summary(dir.file("t1.h5"), "episode_return_mean"));
+}
+
 TEST(PpoLstmLearning, BadKeysExitTwo) {
   test::ScratchDir dir;
   for (const char* bad : {"--ppo_lstm.cell_size 0", "--ppo_lstm.max_seq_len 0"}) {
