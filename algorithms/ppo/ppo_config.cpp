@@ -53,7 +53,8 @@ config::FieldBindings<PpoConfig> ppo_bindings(const PpoConfig& d, const std::str
   b.bind(integer_field("minibatch_shards", "parts",
                        "Parts of each minibatch whose gradients are computed in parallel and "
                        "summed (logical, like train.workers: results depend on it, not on "
-                       "--threads; not an RLlib key; ppo and ppo-large, not ppo-lstm)")
+                       "--threads; not an RLlib key; ppo-lstm splits whole chunks, at most one "
+                       "part per chunk)")
              .at_least(1),
          &PpoConfig::minibatch_shards);
   b.bind(integer_field("num_epochs", "epochs",

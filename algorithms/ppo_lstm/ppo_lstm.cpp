@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <tbb/parallel_for.h>
+
 #include "algorithms/ppo/ppo_loss.h"
 #include "algorithms/ppo_lstm/lstm_policy.h"
 #include "core/checkpoint/parameter_io.h"
@@ -82,7 +84,18 @@ PpoLstm::PpoLstm(const TrainContext& context)
   probe_h_.setZero(cell_, agents_);
   probe_c_.setZero(cell_, agents_);
   order_.resize(n);
-  batch_.resize(obs_size_, cell_, config_.max_seq_len, chunks_per_minibatch_);
+  const int shards = std::clamp(ppo.minibatch_shards, 1, chunks_per_minibatch_);
+  for (int p = 0; p < shards; ++p) {
+    auto part = std::make_unique<MinibatchPart>();
+    const int slice = chunks_per_minibatch_ / shards + (p < chunks_per_minibatch_ % shards);
+    part->batch.resize(obs_size_, cell_, config_.max_seq_len, slice);
+    if (p > 0) {
+      part->replica = std::make_unique<LstmActorCritic<float>>(
+          obs_size_, ppo.hidden, cell_, derive_seed(context.seed, kInitStream));
+      part->replica->params.copy_values_from(net_.params);
+    }
+    parts_.push_back(std::move(part));
+  }
   if (config_.vf_normalize) {
     value_norm_.emplace();
     normalized_targets_.resize(n);
@@ -185,39 +198,61 @@ void PpoLstm::learn(IterationStats& stats) {
   kl_coeff_ = adapt_kl_coeff(kl_coeff_, mean_kl, config_.ppo.kl_target);
 }
 
-void PpoLstm::learn_minibatch(std::span<const int> picked, RecurrentLossTerms& sums) {
+void PpoLstm::gather_chunks(std::span<const int> picked, ChunkBatch<float>& batch) const {
   const auto chunks = chunker_.chunks();
   const int steps = config_.max_seq_len;
   const Rollout& r = rollout_;
   gather_padded<float>(chunks, picked, fragment_, steps, obs_size_, r.observations().data(),
-                       batch_.obs.data());
+                       batch.obs.data());
   gather_padded<float>(chunks, picked, fragment_, steps, kActionCount, r.logits().data(),
-                       batch_.old_logits.data());
-  gather_padded<int>(chunks, picked, fragment_, steps, 1, r.actions().data(),
-                     batch_.actions.data());
+                       batch.old_logits.data());
+  gather_padded<int>(chunks, picked, fragment_, steps, 1, r.actions().data(), batch.actions.data());
   gather_padded<float>(chunks, picked, fragment_, steps, 1, r.log_probs().data(),
-                       batch_.old_logp.data());
+                       batch.old_logp.data());
   gather_padded<float>(chunks, picked, fragment_, steps, 1, r.advantages().data(),
-                       batch_.advantages.data());
+                       batch.advantages.data());
   gather_padded<float>(chunks, picked, fragment_, steps, 1,
                        value_norm_ ? normalized_targets_.data() : r.value_targets().data(),
-                       batch_.value_targets.data());
-  chunk_mask(chunks, picked, steps, batch_.mask);
+                       batch.value_targets.data());
+  chunk_mask(chunks, picked, steps, batch.mask);
   for (size_t s = 0; s < picked.size(); ++s) {
-    batch_.h0.col(static_cast<nn::Index>(s)) = chunk_h0_.col(picked[s]);
-    batch_.c0.col(static_cast<nn::Index>(s)) = chunk_c0_.col(picked[s]);
+    batch.h0.col(static_cast<nn::Index>(s)) = chunk_h0_.col(picked[s]);
+    batch.c0.col(static_cast<nn::Index>(s)) = chunk_c0_.col(picked[s]);
   }
+}
+
+void PpoLstm::learn_minibatch(std::span<const int> picked, RecurrentLossTerms& sums) {
+  const auto chunks = chunker_.chunks();
+  int real_steps = 0;  // the minibatch's: every part's means run over all of them
+  for (const int k : picked) real_steps += chunks[static_cast<size_t>(k)].length;
   const PpoConfig& ppo = config_.ppo;
   const RecurrentLossSettings settings{ppo.clip_param, ppo.vf_clip_param, ppo.vf_loss_coeff,
                                        ppo.entropy_coeff, kl_coeff_};
-  net_.params.zero_grad();
-  const RecurrentLossTerms terms = loss_.compute(net_, batch_, settings);
+  const size_t parts = parts_.size();
+  const int mean_over = parts > 1 ? real_steps : 0;  // one part: its own count, the same
+  tbb::parallel_for(size_t{0}, parts, [&](size_t p) {
+    // Part p takes the p-th of `parts` contiguous slices, the first ones one longer.
+    const size_t base = picked.size() / parts, extra = picked.size() % parts;
+    const size_t first = p * base + std::min(p, extra);
+    MinibatchPart& part = *parts_[p];
+    gather_chunks(picked.subspan(first, base + (p < extra ? 1 : 0)), part.batch);
+    LstmActorCritic<float>& net = part_net(p);
+    net.params.zero_grad();
+    part.terms = part.loss.compute(net, part.batch, settings, mean_over);
+  });
+  for (size_t p = 1; p < parts; ++p) {  // in a fixed order, so the sum has fixed bits
+    const nn::ParameterSet<float>& replica = parts_[p]->replica->params;
+    for (size_t i = 0; i < net_.params.size(); ++i) net_.params[i].grad += replica[i].grad;
+  }
   if (ppo.grad_clip > 0) nn::clip_by_global_norm(net_.params, static_cast<float>(ppo.grad_clip));
   adam_.step(ppo.lr);
-  sums.policy_loss += terms.policy_loss;
-  sums.value_loss += terms.value_loss;
-  sums.entropy += terms.entropy;
-  sums.kl += terms.kl;
+  for (size_t p = 1; p < parts; ++p) parts_[p]->replica->params.copy_values_from(net_.params);
+  for (const auto& part : parts_) {
+    sums.policy_loss += part->terms.policy_loss;
+    sums.value_loss += part->terms.value_loss;
+    sums.entropy += part->terms.entropy;
+    sums.kl += part->terms.kl;
+  }
 }
 
 void PpoLstm::save(h5::Location group) const {
@@ -235,6 +270,8 @@ void PpoLstm::save(h5::Location group) const {
 
 void PpoLstm::load(h5::Location group) {
   nn::load_parameters(h5::open_group(group, "parameters"), net_.params);
+  for (size_t p = 1; p < parts_.size(); ++p)
+    parts_[p]->replica->params.copy_values_from(net_.params);
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
   load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");

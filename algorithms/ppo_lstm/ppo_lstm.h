@@ -116,10 +116,21 @@ class PpoLstm final : public Algorithm, private RolloutModel {
   // Sampler state: column a is agent a's (h, c).
   nn::Matrix<float> h_, c_;
   nn::Matrix<float> probe_h_, probe_c_;  // bootstrapping steps that leave h_, c_ alone
-  // Learning.
+  // Learning. A minibatch's chunks are split into ppo_lstm.minibatch_shards contiguous
+  // parts (at most one per chunk), whose gradients are computed in parallel, each with its
+  // own batch and loss scratch on its own network (part 0 on net_, the others on replicas
+  // holding net_'s values), and summed in part order: logical, like workers, so the bits
+  // depend on the number of parts, never on --threads.
+  struct MinibatchPart {
+    std::unique_ptr<LstmActorCritic<float>> replica;  // null for part 0
+    ChunkBatch<float> batch;
+    RecurrentPpoLoss<float> loss;
+    RecurrentLossTerms terms;
+  };
+  LstmActorCritic<float>& part_net(size_t p) { return p == 0 ? net_ : *parts_[p]->replica; }
+  void gather_chunks(std::span<const int> picked, ChunkBatch<float>& batch) const;
   std::vector<int> order_;  // chunk indices, reshuffled each epoch
-  ChunkBatch<float> batch_;
-  RecurrentPpoLoss<float> loss_;
+  std::vector<std::unique_ptr<MinibatchPart>> parts_;
 };
 
 void register_ppo_lstm(class Registry& registry);

@@ -25,12 +25,13 @@ void ChunkBatch<S>::resize(int observation_size, int cell_size, int num_steps, i
 
 template <class S>
 RecurrentLossTerms RecurrentPpoLoss<S>::compute(LstmActorCritic<S>& net, const ChunkBatch<S>& b,
-                                                const RecurrentLossSettings& s) {
+                                                const RecurrentLossSettings& s,
+                                                int mean_over_steps) {
   const nn::Index columns = static_cast<nn::Index>(b.steps) * b.sequences;
   RecurrentLossTerms terms;
   for (uint8_t real : b.mask) terms.real_steps += real;
   if (terms.real_steps == 0) throw std::invalid_argument("recurrent ppo loss: no real step");
-  const double inv_n = 1.0 / terms.real_steps;
+  const double inv_n = 1.0 / (mean_over_steps > 0 ? mean_over_steps : terms.real_steps);
   logp_.resize(columns);
   kl_.resize(columns);
   entropy_.resize(columns);

@@ -56,9 +56,12 @@ template <class S>
 class RecurrentPpoLoss {
  public:
   // Forward and backward on BATCH: ADDS dL/dparameters into NET's gradients (zero them
-  // first). Throws std::invalid_argument for a batch without a real step.
+  // first). Throws std::invalid_argument for a batch without a real step. The means run
+  // over MEAN_OVER_STEPS steps when given (> 0; a part of a minibatch split in shards,
+  // whose parts' terms and gradients then sum to the whole's), else over BATCH's own real
+  // steps.
   RecurrentLossTerms compute(LstmActorCritic<S>& net, const ChunkBatch<S>& batch,
-                             const RecurrentLossSettings& settings);
+                             const RecurrentLossSettings& settings, int mean_over_steps = 0);
 
  private:
   nn::Categorical<S> new_dist_, old_dist_;

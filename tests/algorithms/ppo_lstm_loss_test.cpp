@@ -114,5 +114,50 @@ TEST(RecurrentPpoLoss, IsTheMeanOverRealStepsAndIgnoresPadding) {
   }
 }
 
+// The chunks FIRST .. FIRST + COUNT - 1 of BATCH as a batch of their own (time-major).
+ChunkBatch<double> chunk_slice(const ChunkBatch<double>& batch, int first, int count) {
+  ChunkBatch<double> part;
+  part.resize(kObs, kCell, kSteps, count);
+  for (int s = 0; s < count; ++s) {
+    part.h0.col(s) = batch.h0.col(first + s);
+    part.c0.col(s) = batch.c0.col(first + s);
+    for (int t = 0; t < kSteps; ++t) {
+      const int from = t * kChunks + first + s, to = t * count + s;
+      part.obs.col(to) = batch.obs.col(from);
+      part.old_logits.col(to) = batch.old_logits.col(from);
+      part.mask[to] = batch.mask[from];
+      part.actions[to] = batch.actions[from];
+      part.old_logp[to] = batch.old_logp[from];
+      part.advantages[to] = batch.advantages[from];
+      part.value_targets[to] = batch.value_targets[from];
+    }
+  }
+  return part;
+}
+
+// ppo-lstm's minibatch shards: the parts' losses, each a mean over the whole minibatch's
+// real steps, and their gradients sum to the whole minibatch's (up to rounding).
+TEST(RecurrentPpoLoss, PartsOfAMinibatchSumToTheWhole) {
+  LossCase c;
+  c.net.params.zero_grad();
+  const RecurrentLossTerms whole = c.loss.compute(c.net, c.batch, c.settings);
+  std::vector<MatrixD> grads;
+  for (size_t i = 0; i < c.net.params.size(); ++i) grads.push_back(c.net.params[i].grad);
+  const ChunkBatch<double> first = chunk_slice(c.batch, 0, 1);
+  const ChunkBatch<double> rest = chunk_slice(c.batch, 1, 2);
+  c.net.params.zero_grad();  // compute() adds: the two parts' gradients land in one sum
+  const RecurrentLossTerms a = c.loss.compute(c.net, first, c.settings, whole.real_steps);
+  const RecurrentLossTerms b = c.loss.compute(c.net, rest, c.settings, whole.real_steps);
+  EXPECT_EQ(a.real_steps + b.real_steps, whole.real_steps);
+  EXPECT_NEAR(a.total + b.total, whole.total, 1e-12);
+  EXPECT_NEAR(a.policy_loss + b.policy_loss, whole.policy_loss, 1e-12);
+  EXPECT_NEAR(a.value_loss + b.value_loss, whole.value_loss, 1e-12);
+  EXPECT_NEAR(a.kl + b.kl, whole.kl, 1e-12);
+  for (size_t i = 0; i < c.net.params.size(); ++i) {
+    EXPECT_LT((c.net.params[i].grad - grads[i]).cwiseAbs().maxCoeff(), 1e-12)
+        << c.net.params[i].name;
+  }
+}
+
 }  // namespace
 }  // namespace uavmarl
