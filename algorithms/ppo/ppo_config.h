@@ -5,7 +5,7 @@
 //
 // Each PPO variant has its keys under its own section: `ppo.*` for `ppo`, `mappo.*` for
 // `mappo` (the same defaults), `ppo_large.*` (the same defaults with its own trunk, its
-// critic's targets normalised) and `ppo_lstm.*` (RLlib's values, with its own hidden sizes).
+// critic's targets normalised) and `ppo_lstm.*` (likewise, with its own trunk and LSTM).
 // A key then means one thing in a result file's stored configuration, and tuning one
 // variant never changes another.
 #pragma once
@@ -43,7 +43,7 @@ struct PpoConfig {
   std::vector<int> hidden = {256, 256};  // tanh hidden layers of actor and critic
 };
 
-// RLlib's PPOConfig values: ppo-lstm's defaults, and what the preset rllib-defaults sets.
+// RLlib's PPOConfig values: what the preset rllib-defaults sets.
 PpoConfig rllib_ppo_defaults();
 
 // The keys of the variant whose section is SECTION ("ppo", "ppo_large"), with DEFAULTS;

@@ -28,12 +28,13 @@ const config::FieldBindings<PpoLstmConfig>& lstm_bindings() {
 }  // namespace
 
 void declare_ppo_lstm_keys(config::Schema& schema) {
-  // RLlib's values: the LSTM and trunk are shared by policy and value, and the unclamped
-  // value loss of ppo's defaults swamps the policy there.
-  declare_ppo_keys(schema, "ppo_lstm", rllib_ppo_defaults(),
+  // ppo's working defaults, the critic's targets normalised: the LSTM and trunk are shared
+  // by policy and value, and the unclamped value loss of raw returns swamps the policy there
+  // (README, "Why PPO stalled": with normalisation 99.8% success at the paper's scale).
+  declare_ppo_keys(schema, "ppo_lstm", PpoConfig{},
                    "Hidden layer sizes of the dense trunk before the LSTM, comma-separated");
   lstm_bindings().declare(schema, "ppo_lstm", PpoLstmConfig{});
-  declare_vf_normalize_key(schema, "ppo_lstm", false);
+  declare_vf_normalize_key(schema, "ppo_lstm", true);
 }
 
 PpoLstmConfig ppo_lstm_config_from(const config::Config& config) {

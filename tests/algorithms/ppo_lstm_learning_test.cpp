@@ -1,13 +1,13 @@
 // ppo-lstm learns the tiny world (10 x 10 cells, 2 UAVs, 1 depot, 2 clinics, 5 deliveries
 // to finish). Settings: ppo's learning-test settings (lr 1e-3, 8 epochs, batches of 2000
 // environment steps, 4 workers, seed 5) with a small recurrent net, trunk 32 then 16
-// LSTM cells, for 400,000 environment steps, and vf_loss_coeff 0.01: the critic shares the
-// trunk and the LSTM with the actor (RLlib's LSTM wrapper), and RLlib's own advice for
-// shared layers is to scale the value loss down; at 1.0 the value gradient swamps the
-// policy's and this world takes well over a million steps. With these settings seeds
-// 1, 2, 3, 5 and 8 all reached 93-100% success and returns of 282-309 (random play:
-// about -290, never a success). The margins asked here, +400 in return and +0.75 in
-// success, leave room for all of them.
+// LSTM cells, for 400,000 environment steps, on ppo-lstm's defaults: the critic shares the
+// trunk and the LSTM with the actor (RLlib's LSTM wrapper), so its targets are normalised
+// (ppo_lstm.vf_normalize); without that the value gradient of raw returns swamped the
+// policy's unless the value loss was weighted down to 0.01. With these settings seeds
+// 1, 2, 3, 5 and 8 all reached 100% success and returns of 315-329 (random play: about
+// -290, never a success). The margins asked here, +400 in return and +0.75 in success,
+// leave room for all of them.
 // And a seeded run is a pure function of its configuration: the same learning curve bits
 // with 1 and 2 threads; `eval --checkpoint` rebuilds the recurrent policy from the file.
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@ using test::kTinyWorld;
 const std::string kTinyLstm =
     " --algo ppo-lstm --ppo_lstm.lr 1e-3 --ppo_lstm.hidden 32 --ppo_lstm.cell_size "
     "16 "
-    "--ppo_lstm.vf_loss_coeff 0.01 --ppo_lstm.num_epochs 8 --ppo_lstm.train_batch_size 2000 "
+    "--ppo_lstm.num_epochs 8 --ppo_lstm.train_batch_size 2000 "
     "--train.workers 4 --quiet --seed 5";
 
 double summary(const std::string& path, const std::string& attr) {
@@ -88,20 +88,20 @@ TEST(PpoLstmLearning, SameSeedSameCurveWithOneOrTwoThreads) {
   test::expect_same_curve_bits(dir, 4);
 }
 
-// ppo_lstm.vf_normalize (off by default): on, the checkpoint keeps the value targets'
-// running moments over every agent step, the run changes, its curve has the same bits with
-// 1 and 2 threads, and `eval --checkpoint` repeats its final evaluation.
+// ppo_lstm.vf_normalize (on by default): on, the checkpoint keeps the value targets'
+// running moments over every agent step, its curve has the same bits with 1 and 2 threads,
+// and `eval --checkpoint` repeats its final evaluation; off, no moments and another run.
 TEST(PpoLstmLearning, VfNormalizeKeepsRunningMomentsOnlyWhenOn) {
   test::ScratchDir dir;
   const std::string tiny = kTinyWorld + kTinyLstm + " --train.env_steps 4000 --episodes 5";
   for (const char* threads : {"1", "2"}) {
-    const auto r = test::run_uavmarl("train " + tiny + " --ppo_lstm.vf_normalize --threads " +
-                                         threads + " --out t" + threads + ".h5",
-                                     dir.path());
+    const auto r = test::run_uavmarl(
+        "train " + tiny + " --threads " + threads + " --out t" + threads + ".h5", dir.path());
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   test::expect_same_curve_bits(dir, 2);
-  const auto plain = test::run_uavmarl("train " + tiny + " --out plain.h5", dir.path());
+  const auto plain = test::run_uavmarl(
+      "train " + tiny + " --ppo_lstm.vf_normalize false --out plain.h5", dir.path());
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   auto on = h5::File::open_read_only(dir.file("t1.h5"));
   auto off = h5::File::open_read_only(dir.file("plain.h5"));
