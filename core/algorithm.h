@@ -78,10 +78,10 @@ struct AlgorithmEntry {
   // sweep takes them off the threads of its shared arena, so that they never oversubscribe.
   std::function<int(const config::Config& config, int threads)> extra_threads;
   // Its training time per agent step relative to ppo's, about: for a sweep to start its
-  // longest cells first. The built-ins' are the single-thread run times of the paper-quick
-  // learning-curve sweep's cells (README, "Sweeps: one arena for every cell"): ppo 30.7 s,
-  // ppo-large 212 s, ppo-lstm 546 s, a2c 8.7 s, appo 7.3 s, impala 7.0 s, mappo 30.3 s for
-  // about 200 k agent steps. Never changes a result.
+  // longest cells first. The built-ins' are the training times of the paper-quick
+  // learning-curve sweep's cells with their current defaults (README, "Sweeps: one arena
+  // for every cell"): ppo 23.1 s, ppo-large 25.3 s, ppo-lstm 42.9 s, a2c 7.3 s, appo 7.0 s,
+  // impala 6.1 s, mappo 26.8 s for 200 k agent steps. Never changes a result.
   double relative_cost = 1.0;
 };
 

@@ -308,7 +308,7 @@ void register_ppo(Registry& registry) {
                           },
                           {},
                           nullptr,
-                          7.0});
+                          1.1});
 }
 
 }  // namespace uavmarl

@@ -317,7 +317,7 @@ void register_ppo_lstm(Registry& registry) {
                           [](const TrainContext& c) { return std::make_unique<PpoLstm>(c); },
                           {},
                           nullptr,
-                          18.0});
+                          1.9});
 }
 
 }  // namespace uavmarl

@@ -85,9 +85,9 @@ TEST(StartOrder, LearningCellsFirstLongestFirstTiesInIndexOrder) {
   const std::vector<SweepCell> all = {
       cell("greedy", CellKind::kHeuristic, 4, "1000"),    // 0
       cell("ppo", CellKind::kLearning, 4, "1000"),        // 1
-      cell("ppo-lstm", CellKind::kLearning, 4, "1000"),   // 2: 18 x ppo's cost
+      cell("ppo-lstm", CellKind::kLearning, 4, "1000"),   // 2: 1.9 x ppo's cost
       cell("mappo", CellKind::kLearning, 4, "1000"),      // 3: ties with 1
-      cell("ppo", CellKind::kLearning, 8, "1000"),        // 4: twice the agent steps
+      cell("ppo", CellKind::kLearning, 8, "1000"),        // 4: twice the agent steps: 2.0
       cell("impala", CellKind::kLearning, 4, "1000"),     // 5
       cell("ppo-large", CellKind::kLearning, 4, "1000"),  // 6: done, skipped
   };
@@ -95,9 +95,9 @@ TEST(StartOrder, LearningCellsFirstLongestFirstTiesInIndexOrder) {
   for (const SweepCell& c : all) cells.push_back(&c);
   std::vector<CellStatus> statuses(all.size());
   statuses[6].state = CellState::kDone;
-  EXPECT_EQ(start_order(cells, statuses, false, registry), (std::vector<size_t>{2, 4, 1, 3, 5, 0}));
+  EXPECT_EQ(start_order(cells, statuses, false, registry), (std::vector<size_t>{4, 2, 1, 3, 5, 0}));
   EXPECT_EQ(start_order(cells, statuses, true, registry),
-            (std::vector<size_t>{2, 6, 4, 1, 3, 5, 0}));
+            (std::vector<size_t>{4, 2, 6, 1, 3, 5, 0}));  // ppo-large: 1.1
   EXPECT_EQ(estimated_cost(*cells[0], registry), 0.0);
   EXPECT_DOUBLE_EQ(estimated_cost(*cells[1], registry), 4000.0);  // env steps x fleet
 }
