@@ -89,13 +89,8 @@ TEST(PpoLearning, BeatsRandomClearlyOnTheTinyWorld) {
 
 TEST(PpoLearning, SameSeedSameCurveWithOneOrTwoThreads) {
   test::ScratchDir dir;
-  for (const char* threads : {"1", "2"}) {
-    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
-                                         " --train.env_steps 8000 --episodes 5 --threads " +
-                                         threads + " --out t" + threads + ".h5",
-                                     dir.path());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-  }
+  test::train_on_one_and_two_threads(
+      dir, kTinyWorld + kTinyPpo + " --train.env_steps 8000 --episodes 5");
   test::expect_same_curve_bits(dir, 4);
 }
 
@@ -138,14 +133,8 @@ TEST(PpoLearning, WithObservationNormalisationBeatsRandomClearly) {
 // own final evaluation exactly. Two threads give the same curve bits as one.
 TEST(PpoTraining, ObsNormalizeKeepsMomentsThatEvaluationActsThrough) {
   test::ScratchDir dir;
-  for (const char* threads : {"1", "2"}) {
-    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
-                                         " --train.env_steps 8000 --episodes 20 "
-                                         "--ppo.obs_normalize --threads " +
-                                         threads + " --out t" + threads + ".h5",
-                                     dir.path());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-  }
+  test::train_on_one_and_two_threads(
+      dir, kTinyWorld + kTinyPpo + " --train.env_steps 8000 --episodes 20 --ppo.obs_normalize");
   test::expect_same_curve_bits(dir, 4);
   auto file = h5::File::open_read_only(dir.file("t1.h5"));
   const auto checkpoint = h5::open_group(file, "train/checkpoint");

@@ -78,13 +78,8 @@ TEST(PpoLstmLearning, BeatsRandomClearlyOnTheTinyWorld) {
 
 TEST(PpoLstmLearning, SameSeedSameCurveWithOneOrTwoThreads) {
   test::ScratchDir dir;
-  for (const char* threads : {"1", "2"}) {
-    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyLstm +
-                                         " --train.env_steps 8000 --episodes 5 --threads " +
-                                         threads + " --out t" + threads + ".h5",
-                                     dir.path());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-  }
+  test::train_on_one_and_two_threads(
+      dir, kTinyWorld + kTinyLstm + " --train.env_steps 8000 --episodes 5");
   test::expect_same_curve_bits(dir, 4);
 }
 
@@ -94,11 +89,7 @@ TEST(PpoLstmLearning, SameSeedSameCurveWithOneOrTwoThreads) {
 TEST(PpoLstmLearning, VfNormalizeKeepsRunningMomentsOnlyWhenOn) {
   test::ScratchDir dir;
   const std::string tiny = kTinyWorld + kTinyLstm + " --train.env_steps 4000 --episodes 5";
-  for (const char* threads : {"1", "2"}) {
-    const auto r = test::run_uavmarl(
-        "train " + tiny + " --threads " + threads + " --out t" + threads + ".h5", dir.path());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-  }
+  test::train_on_one_and_two_threads(dir, tiny);
   test::expect_same_curve_bits(dir, 2);
   const auto plain = test::run_uavmarl(
       "train " + tiny + " --ppo_lstm.vf_normalize false --out plain.h5", dir.path());

@@ -48,14 +48,9 @@ TEST(PpoBf16, BeatsRandomClearlyOnTheTinyWorld) {
 TEST(PpoBf16, SameSeedSameCurveWithOneOrTwoThreads) {
   SKIP_WITHOUT_BF16();
   test::ScratchDir dir;
-  for (const char* threads : {"1", "2"}) {
-    const auto r = test::run_uavmarl("train " + kTinyWorld + kTinyPpo +
-                                         " --nn.precision bf16 --train.env_steps 8000 "
-                                         "--ppo.minibatch_shards 2 --episodes 5 --threads " +
-                                         threads + " --out t" + threads + ".h5",
-                                     dir.path());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-  }
+  test::train_on_one_and_two_threads(dir, kTinyWorld + kTinyPpo +
+                                              " --nn.precision bf16 --train.env_steps 8000 "
+                                              "--ppo.minibatch_shards 2 --episodes 5");
   test::expect_same_curve_bits(dir, 4);
 }
 

@@ -25,6 +25,16 @@ inline double eval_summary(const std::string& path, const std::string& attr) {
   return h5::read_double_attr(h5::open_group(file, "eval/summary"), attr);
 }
 
+// `uavmarl train ARGUMENTS` in DIR twice, with --threads 1 into t1.h5 and --threads 2 into
+// t2.h5: the pair expect_same_curve_bits compares.
+inline void train_on_one_and_two_threads(const ScratchDir& dir, const std::string& arguments) {
+  for (const char* threads : {"1", "2"}) {
+    const auto r = run_uavmarl(
+        "train " + arguments + " --threads " + threads + " --out t" + threads + ".h5", dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+}
+
 // The learning curves of DIR/t1.h5 and DIR/t2.h5 (the same run on 1 and 2 threads) agree
 // bit for bit in the return and the losses, over ROWS rows.
 inline void expect_same_curve_bits(const ScratchDir& dir, size_t rows) {
