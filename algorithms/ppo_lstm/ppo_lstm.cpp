@@ -275,6 +275,11 @@ void PpoLstm::load(h5::Location group) {
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
   load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
+  if (value_norm_ && !h5::has_attr(group, "value_norm_count")) {
+    // A checkpoint from before ppo-lstm normalised value targets by default: it was
+    // trained without, and so it goes on.
+    value_norm_.reset();
+  }
   if (value_norm_) {
     value_norm_->set_state({h5::read_double_attr(group, "value_norm_count"),
                             h5::read_double_attr(group, "value_norm_mean"),

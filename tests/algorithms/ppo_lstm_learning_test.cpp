@@ -109,6 +109,33 @@ TEST(PpoLstmLearning, VfNormalizeKeepsRunningMomentsOnlyWhenOn) {
             summary(dir.file("t1.h5"), "episode_return_mean"));
 }
 
+// A checkpoint written before ppo_lstm.vf_normalize existed (no such key in its stored
+// configuration, so it now reads as the default, true; no moments) loads and plays as trained.
+TEST(PpoLstmLearning, CheckpointFromBeforeValueNormalisationStillLoads) {
+  test::ScratchDir dir;
+  const auto trained =
+      test::run_uavmarl("train " + kTinyWorld + kTinyLstm +
+                            " --ppo_lstm.vf_normalize false --train.env_steps 4000 "
+                            "--episodes 5 --out old.h5",
+                        dir.path());
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  {
+    auto file = h5::File::open_read_write(dir.file("old.h5"));
+    std::string config = h5::read_string_attr(file, "config");
+    const std::string line = "vf_normalize = false\n";
+    const size_t at = config.find(line, config.find("[ppo_lstm]"));
+    ASSERT_NE(at, std::string::npos);
+    config.erase(at, line.size());
+    h5::write_string_attr(file, "config", config);
+  }
+  const auto again = test::run_uavmarl(
+      "eval --checkpoint old.h5 " + kTinyWorld + " --episodes 5 --seed 5 --quiet --out again.h5",
+      dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"),
+            summary(dir.file("old.h5"), "episode_return_mean"));
+}
+
 TEST(PpoLstmLearning, BadKeysExitTwo) {
   test::ScratchDir dir;
   for (const char* bad : {"--ppo_lstm.cell_size 0", "--ppo_lstm.max_seq_len 0"}) {
