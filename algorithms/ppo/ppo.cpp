@@ -8,6 +8,7 @@
 
 #include "algorithms/common/actor_critic.h"
 #include "algorithms/common/net_policy.h"
+#include "algorithms/common/normalizer_io.h"
 #include "algorithms/common/shared_trunk_net.h"
 #include "algorithms/ppo/ppo_loss.h"
 #include "core/checkpoint/parameter_io.h"
@@ -208,19 +209,8 @@ void Ppo::save(h5::Location group) const {
   nn::save_adam_state(h5::require_group(group, "adam"), adam_);
   save_rng(group, "rng_state", rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
-  if (value_norm_) {
-    const ValueNormalizer::State norm = value_norm_->state();
-    h5::write_double_attr(group, "value_norm_count", norm.count);
-    h5::write_double_attr(group, "value_norm_mean", norm.mean);
-    h5::write_double_attr(group, "value_norm_m2", norm.m2);
-  }
-  if (obs_norm_) {
-    const ObsNormalizer::State norm = obs_norm_->state();
-    h5::write_double_attr(group, "obs_norm_count", norm.count);
-    const std::vector<hsize_t> dims = {norm.mean.size()};
-    h5::write_array(group, "obs_norm_mean", std::span<const double>(norm.mean), dims);
-    h5::write_array(group, "obs_norm_m2", std::span<const double>(norm.m2), dims);
-  }
+  save_value_norm(group, value_norm_);
+  if (obs_norm_) save_obs_norm(group, *obs_norm_);
 }
 
 void Ppo::load(h5::Location group) {
@@ -230,21 +220,8 @@ void Ppo::load(h5::Location group) {
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
   load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
-  if (value_norm_ && !h5::has_attr(group, "value_norm_count")) {
-    // A checkpoint from before its variant normalised value targets (ppo-large's default
-    // changed): it was trained without, and so it goes on.
-    value_norm_.reset();
-  }
-  if (value_norm_) {
-    value_norm_->set_state({h5::read_double_attr(group, "value_norm_count"),
-                            h5::read_double_attr(group, "value_norm_mean"),
-                            h5::read_double_attr(group, "value_norm_m2")});
-  }
-  if (obs_norm_) {
-    obs_norm_->set_state({h5::read_double_attr(group, "obs_norm_count"),
-                          h5::read_array<double>(group, "obs_norm_mean").data,
-                          h5::read_array<double>(group, "obs_norm_m2").data});
-  }
+  load_value_norm(group, value_norm_);  // ppo-large's checkpoints from before its default
+  if (obs_norm_) load_obs_norm(group, *obs_norm_);
 }
 
 void Ppo::save_sampler(h5::Location group) const {

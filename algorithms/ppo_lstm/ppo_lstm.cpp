@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "algorithms/common/normalizer_io.h"
 #include "algorithms/ppo/ppo_loss.h"
 #include "algorithms/ppo_lstm/lstm_policy.h"
 #include "core/checkpoint/parameter_io.h"
@@ -260,12 +261,7 @@ void PpoLstm::save(h5::Location group) const {
   nn::save_adam_state(h5::require_group(group, "adam"), adam_);
   save_rng(group, "rng_state", rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
-  if (value_norm_) {
-    const ValueNormalizer::State norm = value_norm_->state();
-    h5::write_double_attr(group, "value_norm_count", norm.count);
-    h5::write_double_attr(group, "value_norm_mean", norm.mean);
-    h5::write_double_attr(group, "value_norm_m2", norm.m2);
-  }
+  save_value_norm(group, value_norm_);
 }
 
 void PpoLstm::load(h5::Location group) {
@@ -275,16 +271,7 @@ void PpoLstm::load(h5::Location group) {
   nn::load_adam_state(h5::open_group(group, "adam"), adam_);
   load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
-  if (value_norm_ && !h5::has_attr(group, "value_norm_count")) {
-    // A checkpoint from before ppo-lstm normalised value targets by default: it was
-    // trained without, and so it goes on.
-    value_norm_.reset();
-  }
-  if (value_norm_) {
-    value_norm_->set_state({h5::read_double_attr(group, "value_norm_count"),
-                            h5::read_double_attr(group, "value_norm_mean"),
-                            h5::read_double_attr(group, "value_norm_m2")});
-  }
+  load_value_norm(group, value_norm_);  // checkpoints from before its default too
 }
 
 void PpoLstm::save_recurrent_state(h5::Location group) const {
