@@ -60,15 +60,10 @@ TEST(PpoLargeCheckpoint, FromBeforeValueNormalisationStillLoads) {
           "--out old.h5",
       dir.path());
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  ASSERT_TRUE(
+      test::erase_stored_config_line(dir.file("old.h5"), "ppo_large", "vf_normalize = false\n"));
   {
-    auto file = h5::File::open_read_write(dir.file("old.h5"));
-    std::string config = h5::read_string_attr(file, "config");
-    const size_t section = config.find("[ppo_large]");
-    const std::string line = "vf_normalize = false\n";
-    const size_t at = config.find(line, section);
-    ASSERT_NE(at, std::string::npos) << config.substr(section, 2000);
-    config.erase(at, line.size());
-    h5::write_string_attr(file, "config", config);
+    auto file = h5::File::open_read_only(dir.file("old.h5"));
     ASSERT_FALSE(h5::has_attr(h5::open_group(file, "train/checkpoint"), "value_norm_count"));
   }
   const auto again = test::run_uavmarl("eval --checkpoint old.h5 " + test::kTinyWorld +

@@ -119,15 +119,8 @@ TEST(PpoLstmLearning, CheckpointFromBeforeValueNormalisationStillLoads) {
                             "--episodes 5 --out old.h5",
                         dir.path());
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
-  {
-    auto file = h5::File::open_read_write(dir.file("old.h5"));
-    std::string config = h5::read_string_attr(file, "config");
-    const std::string line = "vf_normalize = false\n";
-    const size_t at = config.find(line, config.find("[ppo_lstm]"));
-    ASSERT_NE(at, std::string::npos);
-    config.erase(at, line.size());
-    h5::write_string_attr(file, "config", config);
-  }
+  ASSERT_TRUE(
+      test::erase_stored_config_line(dir.file("old.h5"), "ppo_lstm", "vf_normalize = false\n"));
   const auto again = test::run_uavmarl(
       "eval --checkpoint old.h5 " + kTinyWorld + " --episodes 5 --seed 5 --quiet --out again.h5",
       dir.path());

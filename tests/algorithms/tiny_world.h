@@ -25,6 +25,20 @@ inline double eval_summary(const std::string& path, const std::string& attr) {
   return h5::read_double_attr(h5::open_group(file, "eval/summary"), attr);
 }
 
+// Removes LINE ("key = value\n") of [SECTION] from the configuration stored in the result
+// file PATH, as in a file written before that key existed. False when it is not there.
+inline bool erase_stored_config_line(const std::string& path, const std::string& section,
+                                     const std::string& line) {
+  auto file = h5::File::open_read_write(path);
+  std::string config = h5::read_string_attr(file, "config");
+  const size_t start = config.find("[" + section + "]");
+  const size_t at = start == std::string::npos ? start : config.find(line, start);
+  if (at == std::string::npos) return false;
+  config.erase(at, line.size());
+  h5::write_string_attr(file, "config", config);
+  return true;
+}
+
 // `uavmarl train ARGUMENTS` in DIR twice, with --threads 1 into t1.h5 and --threads 2 into
 // t2.h5: the pair expect_same_curve_bits compares.
 inline void train_on_one_and_two_threads(const ScratchDir& dir, const std::string& arguments) {
