@@ -110,10 +110,30 @@ void HttpClient::send_raw(const std::string& bytes) {
   if (error) throw std::runtime_error("write: " + error.message());
 }
 
+namespace {
+
+// One non-blocking read from SOCKET appended to RECEIVED; with nothing to read yet it waits
+// 2 ms (a test client's polling: no busy loop) and says so. False once the peer closed or
+// the read failed.
+bool read_available(tcp::socket& socket, std::string& received) {
+  socket.non_blocking(true);
+  char chunk[4096];
+  beast::error_code error;
+  const size_t n = socket.read_some(asio::buffer(chunk), error);
+  if (error == asio::error::would_block) {
+    ::usleep(2000);
+    return true;
+  }
+  if (error) return false;
+  received.append(chunk, n);
+  return true;
+}
+
+}  // namespace
+
 bool HttpClient::read_until(const std::string& text, std::string& received,
                             std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  auto& socket = impl_->stream.socket();
   // Bytes a buffered read already took.
   if (impl_->buffer.size() > 0) {
     received += beast::buffers_to_string(impl_->buffer.data());
@@ -121,16 +141,9 @@ bool HttpClient::read_until(const std::string& text, std::string& received,
   }
   while (received.find(text) == std::string::npos) {
     if (std::chrono::steady_clock::now() >= deadline) return false;
-    socket.non_blocking(true);
-    char chunk[4096];
-    beast::error_code error;
-    const size_t n = socket.read_some(asio::buffer(chunk), error);
-    if (error == asio::error::would_block) {
-      ::usleep(2000);
-      continue;
+    if (!read_available(impl_->stream.socket(), received)) {
+      return received.find(text) != std::string::npos;
     }
-    if (error) return received.find(text) != std::string::npos;
-    received.append(chunk, n);
   }
   return true;
 }
@@ -138,18 +151,8 @@ bool HttpClient::read_until(const std::string& text, std::string& received,
 std::string HttpClient::read_until_closed(std::chrono::milliseconds timeout) {
   std::string received;
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  auto& socket = impl_->stream.socket();
-  socket.non_blocking(true);
   while (std::chrono::steady_clock::now() < deadline) {
-    char chunk[4096];
-    beast::error_code error;
-    const size_t n = socket.read_some(asio::buffer(chunk), error);
-    if (error == asio::error::would_block) {
-      ::usleep(2000);
-      continue;
-    }
-    if (error) return received + "<closed>";
-    received.append(chunk, n);
+    if (!read_available(impl_->stream.socket(), received)) return received + "<closed>";
   }
   return received;
 }
