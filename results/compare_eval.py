@@ -61,11 +61,8 @@ def environment_differences(a, b):
 
 
 def paired_difference(a, b):
-    """(mean of A - B, half-width of its 95% interval, episodes) where both are defined."""
-    a = np.asarray(a, dtype=float)
-    b = np.asarray(b, dtype=float)
-    defined = ~(np.isnan(a) | np.isnan(b))
-    d = a[defined] - b[defined]
+    """(mean of A - B, half-width of its 95% interval, episodes), A and B defined throughout."""
+    d = a - b
     n = int(d.size)
     if n == 0:
         return math.nan, math.nan, 0

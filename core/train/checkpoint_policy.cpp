@@ -1,8 +1,12 @@
 #include "core/train/checkpoint_policy.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
+#include <string_view>
 
 #include "core/config/ini_source.h"
+#include "core/config/key_differences.h"
 #include "core/env/env_keys.h"
 #include "core/error.h"
 #include "core/io/attribute.h"
@@ -22,18 +26,19 @@ void check_observation_keys(const std::string& path, const config::Config& store
                             const EnvConfig& env) {
   config::Config current(stored.schema());
   set_env_keys(current, env);
-  std::string differences, fix;
-  for (const char* key : kObservationKeys) {
-    const std::string trained = stored.get_text(key), here = current.get_text(key);
-    if (trained == here) continue;
-    differences += std::string(differences.empty() ? "" : ", ") + key + " = " + trained +
-                   " (here: " + here + ")";
-    fix += std::string(" --") + key + " " + trained;
+  const auto differences = config::key_differences(stored, current, [](std::string_view key) {
+    return std::find(std::begin(kObservationKeys), std::end(kObservationKeys), key) ==
+           std::end(kObservationKeys);
+  });
+  if (differences.empty()) return;
+  std::string trained, fix;
+  for (const config::KeyDifference& d : differences) {
+    trained +=
+        (trained.empty() ? "" : ", ") + d.key + " = " + d.stored + " (here: " + d.wanted + ")";
+    fix += " --" + d.key + " " + d.stored;
   }
-  if (!differences.empty()) {
-    throw UsageError("--checkpoint: '" + path + "' was trained with " + differences +
-                     ", which set what its observations mean; evaluate it with the same:" + fix);
-  }
+  throw UsageError("--checkpoint: '" + path + "' was trained with " + trained +
+                   ", which set what its observations mean; evaluate it with the same:" + fix);
 }
 
 }  // namespace
