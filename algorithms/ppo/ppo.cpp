@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "algorithms/common/actor_critic.h"
+#include "algorithms/common/minibatch_parts.h"
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/normalizer_io.h"
 #include "algorithms/common/shared_trunk_net.h"
@@ -81,8 +82,8 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
                      " samples of a minibatch (" + variant.section + ".minibatch_size)");
   }
   order_.resize(static_cast<size_t>(samples));
-  const int part_capacity =
-      (config_.minibatch_size + config_.minibatch_shards - 1) / config_.minibatch_shards;
+  const auto part_capacity = static_cast<int>(  // part 0 is the longest
+      minibatch_part_size(config_.minibatch_size, config_.minibatch_shards, 0));
   for (int p = 0; p < config_.minibatch_shards; ++p) {
     std::unique_ptr<PolicyValueNet> replica;
     if (p > 0) {
@@ -175,13 +176,10 @@ void Ppo::learn_minibatch(std::span<const int> indices, LearnTotals& totals) {
   const size_t parts = parts_.size();
   for (PpoMinibatchPart& part : parts_) part.net().params().zero_grad();
   tbb::parallel_for(size_t{0}, parts, [&](size_t p) {
-    // Part p takes the p-th of `parts` contiguous slices, the first ones one longer.
-    const size_t base = indices.size() / parts, extra = indices.size() % parts;
-    const size_t first = p * base + std::min(p, extra);
     part_sums_[p] = parts_[p].accumulate_gradient(
         rollout_,
         value_norm_ ? std::span<const float>(normalized_targets_) : rollout_.value_targets(),
-        indices.subspan(first, base + (p < extra ? 1 : 0)), inv_m, config_, kl_coeff_);
+        minibatch_part(indices, parts, p), inv_m, config_, kl_coeff_);
   });
   nn::ParameterSet<float>& params = net_->params();
   for (size_t p = 1; p < parts; ++p) {  // in a fixed order, so the sum has fixed bits

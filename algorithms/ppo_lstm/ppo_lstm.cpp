@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "algorithms/common/minibatch_parts.h"
 #include "algorithms/common/normalizer_io.h"
 #include "algorithms/ppo/ppo_loss.h"
 #include "algorithms/ppo_lstm/lstm_policy.h"
@@ -88,8 +89,8 @@ PpoLstm::PpoLstm(const TrainContext& context)
   const int shards = std::clamp(ppo.minibatch_shards, 1, chunks_per_minibatch_);
   for (int p = 0; p < shards; ++p) {
     auto part = std::make_unique<MinibatchPart>();
-    const int slice = chunks_per_minibatch_ / shards + (p < chunks_per_minibatch_ % shards);
-    part->batch.resize(obs_size_, cell_, config_.max_seq_len, slice);
+    const auto slice = minibatch_part_size(chunks_per_minibatch_, shards, p);
+    part->batch.resize(obs_size_, cell_, config_.max_seq_len, static_cast<int>(slice));
     if (p > 0) {
       part->replica = std::make_unique<LstmActorCritic<float>>(
           obs_size_, ppo.hidden, cell_, derive_seed(context.seed, kInitStream));
@@ -232,11 +233,8 @@ void PpoLstm::learn_minibatch(std::span<const int> picked, RecurrentLossTerms& s
   const size_t parts = parts_.size();
   const int mean_over = parts > 1 ? real_steps : 0;  // one part: its own count, the same
   tbb::parallel_for(size_t{0}, parts, [&](size_t p) {
-    // Part p takes the p-th of `parts` contiguous slices, the first ones one longer.
-    const size_t base = picked.size() / parts, extra = picked.size() % parts;
-    const size_t first = p * base + std::min(p, extra);
     MinibatchPart& part = *parts_[p];
-    gather_chunks(picked.subspan(first, base + (p < extra ? 1 : 0)), part.batch);
+    gather_chunks(minibatch_part(picked, parts, p), part.batch);
     LstmActorCritic<float>& net = part_net(p);
     net.params.zero_grad();
     part.terms = part.loss.compute(net, part.batch, settings, mean_over);
