@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "core/env/env.h"
+#include "core/env/others_block.h"
 
 namespace uavmarl {
 namespace {
@@ -130,7 +131,13 @@ void Env::write_observation_in_context(int i, float* out) const {
     slot[2] = static_cast<float>(step - seen[j].step) * inv_max_steps;
   };
   const int others = n - 1;
-  if (n <= kRankSortMax && rank_keys_fit_) {
+  if (n <= others_block::kOthersLanes && rank_keys_fit_) {
+    // Every float after the block is written below, so the vector stores may spill there.
+    const int readable = (n - i) * n;
+    const int out_room = obs_size_ - 5;
+    others_block::write_others_vectorised(seen, readable, n, i, at, step, offset_x, offset_y,
+                                          inv_max_steps, out, out_room);
+  } else if (n <= kRankSortMax && rank_keys_fit_) {
     // Keys (squared distance, then id) are unique; each UAV lands at its rank among them,
     // counted branch-free over a padded block so that the compiler vectorises it. The UAV
     // itself takes the largest key, so it ranks last, at the slot just past the others,
