@@ -1,12 +1,12 @@
 // The "others" block of an observation (RULES.md section 7: each other UAV's last-known
 // offset and the age of that sighting, nearest first, ties by id) computed in vector
-// registers for fleets of up to kOthersLanes UAVs: the keys, their ranks, the order they
-// give and the interleaved output, with no scattered stores. It gives the same bits as
-// the scalar path of observation.cpp (same keys, same float operations in the same order)
-// and is only compiled where the build targets AVX2 (AVX-512 for 16 lanes), where GCC's
-// generic vector shuffles become a permute or two; elsewhere kOthersLanes is 0 and the
-// scalar path runs. tests/core/env/observation_reference_test.cpp
-// checks both against a plain sort.
+// registers for fleets of up to kOthersLanes UAVs: the keys, sorted by a bitonic network,
+// the order they give and the interleaved output, with no scattered stores. It gives the same bits
+// as the scalar path of observation.cpp (same keys, same float operations in the same order) and is
+// only compiled where the build targets AVX2 (AVX-512 for 16 lanes), where GCC's generic vector
+// shuffles become a permute or two; elsewhere kOthersLanes is 0 and the scalar path runs.
+// tests/core/env/observation_reference_test.cpp and others_block_test.cpp check both against a
+// plain sort.
 #pragma once
 
 #include <array>
@@ -44,9 +44,31 @@ struct MaskTables {
   // Interleaving x|y|age (each L lanes) into the 3L floats of output vector K: element e
   // is slot (K L + e) / 3, component (K L + e) % 3. xy: from x|y; with_age: that, or age.
   std::array<Row, 3> xy{}, with_age{};
-  std::array<Row, L> rotation{};  // rotation[r][j] = (j + r) mod L
+  Row lane{};  // lane[j] = j
+
+  // Bitonic sorting network over L lanes: at stage S lane i meets lane partner[S][i] and
+  // keeps the larger of the two where take_max[S][i] is -1, the smaller where 0.
+  static constexpr int kStages = [] {
+    int stages = 0;
+    for (int k = 2; k <= L; k *= 2) {
+      for (int j = k / 2; j >= 1; j /= 2) ++stages;
+    }
+    return stages;
+  }();
+  std::array<Row, kStages> partner{}, take_max{};
 
   constexpr MaskTables() {
+    int stage = 0;
+    for (int k = 2; k <= L; k *= 2) {
+      for (int j = k / 2; j >= 1; j /= 2, ++stage) {
+        for (int i = 0; i < L; ++i) {
+          const int other = i ^ j;
+          const bool ascending = (i & k) == 0;
+          partner[stage][i] = other;
+          take_max[stage][i] = (ascending ? i > other : i < other) ? -1 : 0;
+        }
+      }
+    }
     for (int c = 0; c < 3; ++c) {
       for (int j = 0; j < L; ++j) {
         const bool in_first = 3 * j + c < 2 * L;
@@ -61,9 +83,7 @@ struct MaskTables {
         with_age[k][e] = c == 2 ? slot + L : e;
       }
     }
-    for (int r = 0; r < L; ++r) {
-      for (int j = 0; j < L; ++j) rotation[r][j] = (j + r) % L;
-    }
+    for (int j = 0; j < L; ++j) lane[j] = j;
   }
 };
 
@@ -108,26 +128,23 @@ inline void write_others(const Sighting* seen, int readable, int n, int self, Ce
   };
   const Int x = component(0), y = component(1), seen_step = component(2);
 
-  // Keys: squared distance, then id; the UAV itself and the padding take the largest key,
-  // which no key is above, so they add nothing to anyone's rank and self ranks n - 1.
-  const Int iota = load<Int>(m.rotation[0].data());
+  // Keys: squared distance, then id (unique); the UAV itself and the padding take the
+  // largest key, so they sort last, self at n - 1.
+  const Int iota = load<Int>(m.lane.data());
   const Int dx = x - at.x;
   const Int dy = y - at.y;
   Uint keys = ((Uint)(dx * dx + dy * dy) << kRankIdBits) | (Uint)iota;
   keys |= (Uint)((iota >= n) | (iota == self));
 
-  // rank[a] = how many keys are below keys[a], over every rotation of the lanes.
-  Int rank{};
-  for (int r = 1; r < L; ++r) {
-    rank -= (Int)(keys > __builtin_shuffle(keys, load<Uint>(m.rotation[r].data())));
+  // Sorted by a bitonic network; the ids in the low bits give the order (order[a] = the
+  // UAV at rank a; self and the padding, at n - 1 and after, are not written).
+  for (int stage = 0; stage < MaskTables<L>::kStages; ++stage) {
+    const Uint met = __builtin_shuffle(keys, load<Uint>(m.partner[stage].data()));
+    const Uint smaller = keys < met ? keys : met;
+    const Uint larger = keys < met ? met : keys;
+    keys = load<Int>(m.take_max[stage].data()) ? larger : smaller;
   }
-  // order[a] = the lane whose rank is a (lanes of equal rank, the padding and self at
-  // n - 1, sum into a slot that is not written).
-  Int order{};
-  for (int r = 0; r < L; ++r) {
-    const Int rotation = load<Int>(m.rotation[r].data());
-    order += (__builtin_shuffle(rank, rotation) == iota) & rotation;
-  }
+  const Int order = (Int)(keys & kRankIdMask);
 
   const Float fx = __builtin_convertvector(dx, Float) * offset_x;
   const Float fy = __builtin_convertvector(dy, Float) * offset_y;
