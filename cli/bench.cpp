@@ -30,12 +30,12 @@ const CommandOptions kBenchOptions{
     .values = {{"checkpoint", "FILE", "bench serve: drive the live simulation with this policy"}}};
 
 void print_rows(const std::vector<BenchRow>& rows) {
-  std::printf("  %-25s %5s %7s %16s %16s %16s %8s\n", "figure", "N", "threads", "median", "min",
+  std::printf("  %-28s %5s %7s %16s %16s %16s %8s\n", "figure", "N", "threads", "median", "min",
               "max", "ratio");
   for (const BenchRow& r : rows) {
     // Latencies in us, rates in the millions, import times (bench osm) in s.
     const int decimals = r.unit == "s" ? 2 : r.median < 1000 ? 1 : 0;
-    std::printf("  %-25s %5d %7d %16.*f %16.*f %16.*f %8.2f  %s\n", r.name.c_str(), r.fleet_size,
+    std::printf("  %-28s %5d %7d %16.*f %16.*f %16.*f %8.2f  %s\n", r.name.c_str(), r.fleet_size,
                 r.threads, decimals, r.median, decimals, r.min, decimals, r.max, r.ratio,
                 r.unit.c_str());
   }

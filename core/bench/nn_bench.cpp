@@ -136,7 +136,7 @@ struct PrecisionBench {
   nn::Matrix<float> acting_obs;
   nn::Categorical<float> distribution;
   std::vector<int> actions;
-  std::vector<double> sgd, sgd_all, ceiling, gflops, acting_us;
+  std::vector<double> sgd, sgd_all, ceiling, gflops, acting_us, adam_us;
 
   PrecisionBench(const NnBenchOptions& o, Precision p, Rng& rng)
       : precision(p),
@@ -185,6 +185,9 @@ struct PrecisionBench {
       }
     };
     gflops.push_back(rate(s / 2, layer) * 2.0 * 256 * 512 * o.minibatch * 1e-9);
+    // The optimizer's step alone, over the actor's and critic's fp32 parameters, gradients
+    // and moments (the same work in both precisions): memory traffic, not arithmetic.
+    adam_us.push_back(1e6 / rate(s / 2, [&] { learner.adam.step(1e-5); }));
     acting_us.push_back(1e6 / rate(s / 2, [&] {
                           distribution.set_logits(acting.forward(acting_obs));
                           distribution.argmax(actions);
@@ -209,6 +212,11 @@ struct PrecisionBench {
     BenchRow gflops_row{"nn", "matmul_512x256" + suffix, 8, 1, 0, 0, 0, 0, "GFLOP/s", 0};
     fill_statistics(gflops_row, gflops);
     out.push_back(gflops_row);
+    // Ratio: the share of one SGD step (its median) that the Adam step takes.
+    BenchRow adam_row{"nn", "adam_step" + suffix, 8, 1, 0, 0, 0, 0, "us", 0};
+    fill_statistics(adam_row, adam_us);
+    adam_row.ratio = adam_row.median * 1e-6 / (o.minibatch / sgd_row.median);
+    out.push_back(adam_row);
     BenchRow acting_row{"nn", "acting_step_8_uavs" + suffix, 8, 1, 0, 0, 0, 0, "us", 0};
     fill_statistics(acting_row, acting_us);
     out.push_back(acting_row);
@@ -243,6 +251,18 @@ std::vector<BenchRow> bench_nn(const NnBenchOptions& o) {
     fill_statistics(ratio, ratios);
     ratio.ratio = ratio.median;
     rows.push_back(ratio);
+    // What bf16 SGD could reach over f32 if nothing but its matrix products and the Adam
+    // step over fp32 state (which the mixed-precision rule keeps) took time.
+    std::vector<double> bounds;
+    for (int r = 0; r < o.repeats; ++r) {
+      const PrecisionBench& bf16 = *benches[1];
+      const double floor_s = o.minibatch / bf16.ceiling[r] + bf16.adam_us[r] * 1e-6;
+      bounds.push_back((o.minibatch / floor_s) / benches[0]->sgd[r]);
+    }
+    BenchRow bound{"nn", "ppo_sgd_bf16_bound_over_f32", 8, 1, 0, 0, 0, 0, "x", 0};
+    fill_statistics(bound, bounds);
+    bound.ratio = bound.median;
+    rows.push_back(bound);
   }
   return rows;
 }

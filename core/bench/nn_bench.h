@@ -10,8 +10,12 @@
 //     (bf16: on operands already in bf16), and the ratio of the two;
 //   - the GFLOP/s of the layer-sized product, 256x512 weights by a 512x128 batch
 //     (torch's 128x512 by 512x256);
+//   - the time of the Adam step alone (fp32 parameters, gradients and both moments of
+//     actor and critic: memory traffic) and its share of the SGD step;
 //   - the latency of one acting step for 8 UAVs (actor forward and argmax);
-//   - with bf16, the bf16/f32 ratio of the one-thread SGD throughput.
+//   - with bf16, the bf16/f32 ratio of the one-thread SGD throughput, and the ratio bf16
+//     would reach if only its products and the Adam step took time (the bound that fp32
+//     optimizer state leaves).
 #pragma once
 
 #include <vector>

@@ -102,8 +102,13 @@ TEST(BenchCommand, EnvSuitePrintsThroughput) {
 TEST(BenchCommand, NnSuitePrintsSgdCeilingAndActing) {
   const auto r = run_uavmarl("bench nn --repeats 1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* figure : {"ppo_sgd", "matmul_ceiling", "acting_step_8_uavs"}) {
+  for (const char* figure : {"ppo_sgd", "matmul_ceiling", "adam_step", "acting_step_8_uavs"}) {
     EXPECT_NE(r.output.find(figure), std::string::npos) << r.output;
+  }
+  // With both precisions: their ratio, and the bound fp32 optimizer state leaves it.
+  if (r.output.find("precisions: f32, bf16") != std::string::npos) {
+    EXPECT_NE(r.output.find("ppo_sgd_bf16_over_f32"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("ppo_sgd_bf16_bound_over_f32"), std::string::npos) << r.output;
   }
 }
 
