@@ -1,4 +1,4 @@
-// The "others" block of an observation (RULES.md section 7: each other UAV's last-known
+// The "others" block of an observation (core/env/RULES.md section 7: each other UAV's last-known
 // offset and the age of that sighting, nearest first, ties by id) computed in vector
 // registers for fleets of up to kOthersLanes UAVs: the keys, sorted by a bitonic network,
 // the order they give and the interleaved output, with no scattered stores. It gives the same bits

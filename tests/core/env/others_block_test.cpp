@@ -16,7 +16,7 @@ namespace {
 
 constexpr float kSentinel = -12345.0f;
 
-// The rule (RULES.md section 7): others by squared distance of their last-known cell,
+// The rule (core/env/RULES.md section 7): others by squared distance of their last-known cell,
 // then id; each as dx * offset_x, dy * offset_y, age * inv_max_steps.
 std::vector<float> plain_others(const std::vector<Sighting>& row, int self, Cell at, int step,
                                 float ox, float oy, float inv_max_steps) {
