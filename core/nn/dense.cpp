@@ -18,13 +18,6 @@ void check_shape(const char* what, Index rows, Index cols, Index want_rows, Inde
   }
 }
 
-// Batches of at most this many columns stay fp32 in a bf16 layer: acting for 8 UAVs, and
-// any batch where rounding W to bf16 costs more than bf16 saves. The paper's actor
-// (48 -> 512-256-128 -> 5), its four forward products, one thread, Xeon with AMX, medians
-// of 7 in one run on a loaded machine: batch 8: f32 49 us, bf16 102 us (62 us even with W
-// already in bf16); batch 16: f32 117 us, bf16 121 us; batch 32: f32 313 us, bf16 166 us.
-constexpr Index kFp32MaxBatch = 16;
-
 // oneDNN 2.6's AMX kernels want a product's inner size in multiples of 32 (one tile row
 // of bf16 pairs): with the paper's 48 observations at N = 8 the first layer's forward
 // product (512 units, batch 128) took 40.6 us, 57.3 us written over C, against 16.7 and
@@ -73,7 +66,7 @@ ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input, const Bf16Ma
   input_data_ = input.data();
   input_stride_ = input.outerStride();
   MatrixMap<S> y = output_.view();
-  bf16_pass_ = precision_ == Precision::kBf16 && input.cols() > kFp32MaxBatch;
+  bf16_pass_ = bf16_batch(precision_, input.cols());
   if constexpr (std::is_same_v<S, float>) {
     if (bf16_pass_) {
       if (input_bf16 != nullptr) {

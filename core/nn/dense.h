@@ -22,7 +22,7 @@
 // for the next layer, which takes that copy (forward's INPUT_BF16) instead of rounding its
 // input again; backward's one pass leaves the pre-activation gradient in bf16 only.
 // Acting batches (at most kFp32MaxBatch columns) stay fp32: measured faster there
-// (dense.cpp).
+// (gemm.h).
 #pragma once
 
 #include <string_view>

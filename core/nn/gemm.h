@@ -90,6 +90,19 @@ class Bf16Matrix {
   Index cols_ = 0;
 };
 
+// Batches of at most this many columns stay fp32 in a bf16 layer (Dense, Lstm): acting for
+// 8 UAVs, and any batch where rounding W to bf16 costs more than bf16 saves. The paper's
+// actor (48 -> 512-256-128 -> 5), its four forward products, one thread, Xeon with AMX,
+// medians of 7 in one run on a loaded machine: batch 8: f32 49 us, bf16 102 us (62 us even
+// with W already in bf16); batch 16: f32 117 us, bf16 121 us; batch 32: f32 313 us, bf16
+// 166 us.
+constexpr Index kFp32MaxBatch = 16;
+
+// Whether a layer of PRECISION multiplies a batch of COLUMNS columns in bf16.
+constexpr bool bf16_batch(Precision precision, Index columns) {
+  return precision == Precision::kBf16 && columns > kFp32MaxBatch;
+}
+
 // C += op(A) op(B) with bf16 operands and fp32 accumulation, on a CPU with AMX
 // (precision.h: resolve_precision() refuses bf16 elsewhere).
 void add_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c);
