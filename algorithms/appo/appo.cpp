@@ -2,6 +2,7 @@
 
 #include "algorithms/appo/appo_config.h"
 #include "algorithms/appo/appo_policy_loss.h"
+#include "core/nn/precision.h"
 #include "core/registry.h"
 
 namespace uavmarl {
@@ -13,7 +14,8 @@ std::unique_ptr<Impala> make_appo(const TrainContext& context) {
       shared.rollout_fragment_length * train.envs_per_worker * context.env.fleet_size;
   auto loss = std::make_unique<AppoPolicyLoss>(
       appo_config_from(context.config),
-      nn::MlpSpec::tanh_net(Env::observation_size(context.env), shared.hidden, kActionCount),
+      nn::MlpSpec::tanh_net(Env::observation_size(context.env), shared.hidden, kActionCount,
+                            nn::precision_from(context.config)),
       fragment_samples);
   return std::make_unique<Impala>(context, "appo", std::move(loss));
 }

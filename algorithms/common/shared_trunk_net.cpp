@@ -7,8 +7,9 @@ namespace uavmarl {
 namespace {
 
 // Every hidden layer, the last included, with tanh: the heads sit on the last one.
-nn::MlpSpec trunk_spec(int observation_size, const std::vector<int>& hidden) {
-  nn::MlpSpec spec = nn::MlpSpec::tanh_net(observation_size, hidden, 1);
+nn::MlpSpec trunk_spec(int observation_size, const std::vector<int>& hidden,
+                       nn::Precision precision) {
+  nn::MlpSpec spec = nn::MlpSpec::tanh_net(observation_size, hidden, 1, precision);
   spec.output_size = spec.hidden_sizes.back();
   spec.hidden_sizes.pop_back();
   spec.output_activation = nn::Activation::kTanh;
@@ -18,14 +19,16 @@ nn::MlpSpec trunk_spec(int observation_size, const std::vector<int>& hidden) {
 }  // namespace
 
 SharedTrunkActorCritic::SharedTrunkActorCritic(int observation_size, const std::vector<int>& hidden,
-                                               uint64_t init_seed)
+                                               uint64_t init_seed, nn::Precision precision)
     : owned_(std::make_unique<nn::ParameterSet<float>>()),
       params_(owned_.get()),
-      trunk_(*params_, "trunk", trunk_spec(observation_size, hidden)),
+      trunk_(*params_, "trunk", trunk_spec(observation_size, hidden, precision)),
       logits_head_(*params_, "logits", trunk_.output_size(), kActionCount,
-                   nn::Activation::kIdentity, true),
-      value_head_(*params_, "value", trunk_.output_size(), 1, nn::Activation::kIdentity, true),
+                   nn::Activation::kIdentity, true, precision),
+      value_head_(*params_, "value", trunk_.output_size(), 1, nn::Activation::kIdentity, true,
+                  precision),
       trunk_grad_(trunk_.output_size()) {
+  trunk_.layer(trunk_.num_layers() - 1).set_bf16_output(true);
   Rng init_rng(init_seed);
   trunk_.init_normc(init_rng, 1.0f, 1.0f);
   logits_head_.init_normc(init_rng, 0.01f);
@@ -48,17 +51,24 @@ void SharedTrunkActorCritic::resize_batch(nn::Index batch) {
 
 PolicyValue SharedTrunkActorCritic::forward(const nn::ConstMatrixRef<float>& obs) {
   const auto features = trunk_.forward(obs);
-  return {logits_head_.forward(features), value_head_.forward(features)};
+  return {logits_head_.forward(features, features_bf16()),
+          value_head_.forward(features, features_bf16())};
 }
 
 nn::ConstMatrixMap<float> SharedTrunkActorCritic::forward_logits(
     const nn::ConstMatrixRef<float>& obs) {
-  return logits_head_.forward(trunk_.forward(obs));
+  const auto features = trunk_.forward(obs);
+  return logits_head_.forward(features, features_bf16());
 }
 
 nn::ConstMatrixMap<float> SharedTrunkActorCritic::forward_values(
     const nn::ConstMatrixRef<float>& obs) {
-  return value_head_.forward(trunk_.forward(obs));
+  const auto features = trunk_.forward(obs);
+  return value_head_.forward(features, features_bf16());
+}
+
+const nn::Bf16Matrix* SharedTrunkActorCritic::features_bf16() const {
+  return trunk_.layer(trunk_.num_layers() - 1).output_bf16();
 }
 
 void SharedTrunkActorCritic::backward(const nn::ConstMatrixRef<float>& logits_grad,

@@ -20,7 +20,10 @@ namespace uavmarl {
 class SharedTrunkActorCritic final : public PolicyValueNet {
  public:
   // HIDDEN: the trunk's layer sizes (at least one); weights drawn from Rng(init_seed).
-  SharedTrunkActorCritic(int observation_size, const std::vector<int>& hidden, uint64_t init_seed);
+  // PRECISION of the products of the trunk and both heads (nn/precision.h: the weights are
+  // fp32 either way); copies from share_parameters() keep it.
+  SharedTrunkActorCritic(int observation_size, const std::vector<int>& hidden, uint64_t init_seed,
+                         nn::Precision precision = nn::Precision::kF32);
 
   nn::ParameterSet<float>& params() override { return *params_; }
   const nn::ParameterSet<float>& params() const override { return *params_; }
@@ -34,9 +37,13 @@ class SharedTrunkActorCritic final : public PolicyValueNet {
 
  private:
   SharedTrunkActorCritic(const SharedTrunkActorCritic& other);  // shares the parameters
+  // The trunk's last output in bf16, or null when its last forward() ran in fp32.
+  const nn::Bf16Matrix* features_bf16() const;
 
   std::unique_ptr<nn::ParameterSet<float>> owned_;  // null in a shared copy
   nn::ParameterSet<float>* params_;
+  // In a bf16 pass the trunk's last layer also leaves its output in bf16, which both heads
+  // multiply instead of rounding it once each.
   nn::Mlp<float> trunk_;               // observation -> last hidden layer (tanh)
   nn::Dense<float> logits_head_;       // -> 5 logits
   nn::Dense<float> value_head_;        // -> value

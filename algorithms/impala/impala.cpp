@@ -12,6 +12,7 @@
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
+#include "core/nn/precision.h"
 #include "core/registry.h"
 #include "core/train/shaping_gamma.h"
 
@@ -39,7 +40,7 @@ Impala::Impala(const TrainContext& context, const std::string& prefix,
     : config_(impala_config_from(context.config, prefix)),
       train_(train_settings_from(context.config)),
       net_(Env::observation_size(context.env), config_.hidden,
-           derive_seed(context.seed, kInitStream)),
+           derive_seed(context.seed, kInitStream), nn::precision_from(context.config)),
       adam_(net_.params()),
       loss_(policy_loss ? std::move(policy_loss) : std::make_unique<ImpalaPolicyLoss>()),
       obs_size_(Env::observation_size(context.env)),
@@ -55,9 +56,13 @@ Impala::Impala(const TrainContext& context, const std::string& prefix,
   pool.queue_capacity = config_.learner_queue_size;
   pool.batch_fragments = batch_fragments_;
   pool.deterministic = train_.deterministic;
-  actors_ = std::make_unique<ActorPool>(
-      context, pool, nn::MlpSpec::tanh_net(obs_size_, config_.hidden, kActionCount), *weights_,
-      context.seed);
+  // The actors' copies of the policy take the run's precision too, as ppo's sampling does;
+  // an actor's batch (its environments x UAVs) stays fp32 up to nn::kFp32MaxBatch columns.
+  actors_ =
+      std::make_unique<ActorPool>(context, pool,
+                                  nn::MlpSpec::tanh_net(obs_size_, config_.hidden, kActionCount,
+                                                        nn::precision_from(context.config)),
+                                  *weights_, context.seed);
   batch_.reserve(batch_fragments_);
   const int n = config_.rollout_fragment_length * train_.envs_per_worker * context.env.fleet_size;
   logp_.resize(n);

@@ -41,11 +41,11 @@ std::unique_ptr<PolicyValueNet> make_net(const TrainContext& context, const PpoC
                                          const PpoVariant& variant) {
   const int obs_size = Env::observation_size(context.env);
   const uint64_t seed = derive_seed(context.seed, kInitStream);
+  const nn::Precision precision = nn::precision_from(context.config);
   if (variant.shared_trunk) {
-    return std::make_unique<SharedTrunkActorCritic>(obs_size, config.hidden, seed);
+    return std::make_unique<SharedTrunkActorCritic>(obs_size, config.hidden, seed, precision);
   }
-  return std::make_unique<ActorCritic>(obs_size, config.hidden, seed,
-                                       nn::precision_from(context.config),
+  return std::make_unique<ActorCritic>(obs_size, config.hidden, seed, precision,
                                        input_size(context.env, variant));
 }
 
