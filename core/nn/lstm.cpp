@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "core/nn/gemm.h"
 #include "core/nn/init.h"
@@ -49,11 +50,12 @@ void sequence_mask(std::span<const int> seq_lens, Index num_steps, std::span<std
 
 template <class S>
 Lstm<S>::Lstm(ParameterSet<S>& params, std::string_view name, Index input_size, Index hidden_size,
-              bool needs_input_grad)
+              bool needs_input_grad, Precision precision)
     : w_ih_(&params.add(std::string(name) + "/weight_ih", 4 * hidden_size, input_size)),
       w_hh_(&params.add(std::string(name) + "/weight_hh", 4 * hidden_size, hidden_size)),
       b_(&params.add(std::string(name) + "/bias", 4 * hidden_size, 1)),
       needs_input_grad_(needs_input_grad),
+      precision_(std::is_same_v<S, float> ? precision : Precision::kF32),
       gates_(4 * hidden_size),
       prev_h_(hidden_size),
       prev_c_(hidden_size),
@@ -115,11 +117,56 @@ ConstMatrixMap<S> Lstm<S>::forward(const ConstMatrixRef<S>& input, const ConstMa
 
   MatrixMap<S> gates = gates_.view();
   gates.colwise() = b_->value.col(0);
-  add_product<S>(w_ih_->value, Op::kPlain, input, Op::kPlain, gates);
+  add_input_product(input, gates);
+  recurrent_bf16_ = bf16_batch(precision_, sequences);
+  if constexpr (std::is_same_v<S, float>) {
+    if (recurrent_bf16_) w_hh_bf16_.assign(w_hh_->value);  // for every step, both ways
+  }
   prev_h_.columns(0, sequences) = h0;
   prev_c_.columns(0, sequences) = c0;
   for (Index t = 0; t < steps; ++t) forward_step(t);
   return output();
+}
+
+// GATES += W_ih INPUT over the whole chunk, in bf16 when the chunk is a bf16 batch.
+template <class S>
+void Lstm<S>::add_input_product(const ConstMatrixRef<S>& input, MatrixMap<S> gates) {
+  bf16_pass_ = bf16_batch(precision_, input.cols());
+  if constexpr (std::is_same_v<S, float>) {
+    if (bf16_pass_) {
+      w_ih_bf16_.assign(w_ih_->value);  // kept, with the input, for backward's products
+      input_bf16_.assign(input);
+      add_product_bf16(w_ih_bf16_, Op::kPlain, input_bf16_, Op::kPlain, gates);
+      return;
+    }
+  }
+  add_product<S>(w_ih_->value, Op::kPlain, input, Op::kPlain, gates);
+}
+
+// GATES += W_hh H_PREV for one step's B columns, in bf16 when B is a bf16 batch.
+template <class S>
+void Lstm<S>::add_recurrent_product(const MatrixMap<S>& h_prev, MatrixMap<S> gates) {
+  if constexpr (std::is_same_v<S, float>) {
+    if (recurrent_bf16_) {
+      step_bf16_.assign(h_prev);
+      add_product_bf16(w_hh_bf16_, Op::kPlain, step_bf16_, Op::kPlain, gates);
+      return;
+    }
+  }
+  add_product<S>(w_hh_->value, Op::kPlain, h_prev, Op::kPlain, gates);
+}
+
+// DH += W_hh^T GRAD_GATES for one step's B columns, in the precision forward's steps had.
+template <class S>
+void Lstm<S>::add_recurrent_grad(const MatrixMap<S>& grad_gates, MatrixMap<S> dh) {
+  if constexpr (std::is_same_v<S, float>) {
+    if (recurrent_bf16_) {
+      step_bf16_.assign(grad_gates);
+      add_product_bf16(w_hh_bf16_, Op::kTransposed, step_bf16_, Op::kPlain, dh);
+      return;
+    }
+  }
+  add_product<S>(w_hh_->value, Op::kTransposed, grad_gates, Op::kPlain, dh);
 }
 
 template <class S>
@@ -135,7 +182,7 @@ void Lstm<S>::forward_step(Index t) {
   MatrixMap<S> tanh_c = tanh_cells_.columns(first, sequences_);
   MatrixMap<S> y = output_.columns(first, sequences_);
 
-  add_product<S>(w_hh_->value, Op::kPlain, h_prev, Op::kPlain, gates);
+  add_recurrent_product(h_prev, gates);
   activate_gates<S>(gates, hidden);
   update_cell<S>(gates, hidden, c_prev, c_next);
   tanh_c.array() = c_next.array().tanh();
@@ -157,11 +204,29 @@ void Lstm<S>::backward(const ConstMatrixRef<S>& output_grad) {
   carry_h_.view().setZero();
   carry_c_.view().setZero();
   for (Index t = steps_; t-- > 0;) backward_step(t, output_grad);
-
   const MatrixMap<S> grad_gates = gates_grad_.view();
+  b_->grad.noalias() += grad_gates.rowwise().sum();
+  accumulate_chunk_grads(grad_gates);
+}
+
+// dW_ih, dW_hh and dx from the whole chunk's gate gradients.
+template <class S>
+void Lstm<S>::accumulate_chunk_grads(const MatrixMap<S>& grad_gates) {
+  if constexpr (std::is_same_v<S, float>) {
+    if (bf16_pass_) {
+      gates_grad_bf16_.assign(grad_gates);
+      prev_h_bf16_.assign(prev_h_.view());
+      add_product_bf16(gates_grad_bf16_, Op::kPlain, input_bf16_, Op::kTransposed, w_ih_->grad);
+      add_product_bf16(gates_grad_bf16_, Op::kPlain, prev_h_bf16_, Op::kTransposed, w_hh_->grad);
+      if (needs_input_grad_) {
+        set_product_bf16(w_ih_bf16_, Op::kTransposed, gates_grad_bf16_, Op::kPlain,
+                         input_grad_.view());
+      }
+      return;
+    }
+  }
   add_product<S>(grad_gates, Op::kPlain, input(), Op::kTransposed, w_ih_->grad);
   add_product<S>(grad_gates, Op::kPlain, prev_h_.view(), Op::kTransposed, w_hh_->grad);
-  b_->grad.noalias() += grad_gates.rowwise().sum();
   if (!needs_input_grad_) return;
   MatrixMap<S> grad_x = input_grad_.view();
   grad_x.setZero();
@@ -205,7 +270,7 @@ void Lstm<S>::backward_step(Index t, const ConstMatrixRef<S>& output_grad) {
     }
   }
   dh.setZero();
-  add_product<S>(w_hh_->value, Op::kTransposed, grad_gates, Op::kPlain, dh);
+  add_recurrent_grad(grad_gates, dh);
   if (!mask_.empty()) {
     for (Index s = 0; s < sequences_; ++s) {
       if (!is_real(t, s)) dh.col(s) = carry_h.col(s);
@@ -227,8 +292,10 @@ void Lstm<S>::step(const ConstMatrixRef<S>& input, const ConstMatrixRef<S>& h,
   step_gates_.resize(agents);
   MatrixMap<S> gates = step_gates_.view();
   gates.colwise() = b_->value.col(0);
-  add_product<S>(w_ih_->value, Op::kPlain, input, Op::kPlain, gates);
-  add_product<S>(w_hh_->value, Op::kPlain, h, Op::kPlain, gates);
+  // Each call rounds W_ih and W_hh anew in bf16, as a Dense forward rounds its W.
+  const Precision products = bf16_batch(precision_, agents) ? precision_ : Precision::kF32;
+  add_product<S>(w_ih_->value, Op::kPlain, input, Op::kPlain, gates, products);
+  add_product<S>(w_hh_->value, Op::kPlain, h, Op::kPlain, gates, products);
   activate_gates<S>(gates, hidden);
   update_cell<S>(gates, hidden, c, c_out);
   h_out.array() = gates.bottomRows(hidden).array() * c_out.array().tanh();

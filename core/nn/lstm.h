@@ -14,6 +14,17 @@
 // output is zero and it gets and passes no gradient (its output gradient is ignored).
 // backward() is truncated BPTT within the chunk: no gradient enters from beyond step T.
 // step() is the single-step forward for acting, on states the caller keeps per agent.
+//
+// In Precision::kBf16 (precision.h; float layers only) every product follows a Dense
+// layer's rule (dense.h, gemm.h): bf16 inputs with fp32 accumulation for a batch of more
+// than kFp32MaxBatch columns, fp32 for smaller ones. So in training the products over the
+// whole chunk (T x B columns: W_ih x forward; dW_ih, dW_hh and dx backward) run in bf16,
+// with W_ih and the input rounded once in forward and the gate gradient once for the three;
+// the recurrent products of each step (W_hh h_{t-1} forward, W_hh^T dgates_t backward) have
+// B columns, one per sequence, and run in bf16 only for more than 16 sequences (W_hh
+// rounded once per chunk): at ppo-lstm's defaults a minibatch part has 12-13, so they stay
+// fp32. step() takes bf16 when it steps more than 16 agents (sampling; acting for one fleet
+// is fp32). The gates' activations, the cell state and h are fp32 throughout.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +32,9 @@
 #include <string_view>
 #include <vector>
 
+#include "core/nn/gemm.h"
 #include "core/nn/parameter_set.h"
+#include "core/nn/precision.h"
 #include "core/nn/tensor.h"
 #include "core/random/rng.h"
 
@@ -35,8 +48,9 @@ template <class S>
 class Lstm {
  public:
   // Registers NAME/weight_ih (4H x I), NAME/weight_hh (4H x H) and NAME/bias (4H x 1).
+  // PRECISION of the chunk-wide products (see above; f32 for double layers).
   Lstm(ParameterSet<S>& params, std::string_view name, Index input_size, Index hidden_size,
-       bool needs_input_grad);
+       bool needs_input_grad, Precision precision = Precision::kF32);
   Lstm(Lstm&&) noexcept = default;
   Lstm& operator=(Lstm&&) noexcept = default;
 
@@ -47,6 +61,7 @@ class Lstm {
   Index hidden_size() const { return w_hh_->value.cols(); }
   Index num_steps() const { return steps_; }
   Index num_sequences() const { return sequences_; }
+  Precision precision() const { return precision_; }
 
   void resize(Index num_steps, Index num_sequences);
 
@@ -85,13 +100,22 @@ class Lstm {
   bool is_real(Index step, Index sequence) const {
     return mask_.empty() || mask_[step * sequences_ + sequence] != 0;
   }
+  void add_input_product(const ConstMatrixRef<S>& input, MatrixMap<S> gates);
+  void add_recurrent_product(const MatrixMap<S>& h_prev, MatrixMap<S> gates);
+  void add_recurrent_grad(const MatrixMap<S>& grad_gates, MatrixMap<S> dh);
   void forward_step(Index t);
   void backward_step(Index t, const ConstMatrixRef<S>& output_grad);
+  void accumulate_chunk_grads(const MatrixMap<S>& grad_gates);
 
   Parameter<S>* w_ih_;
   Parameter<S>* w_hh_;
   Parameter<S>* b_;
   bool needs_input_grad_;
+  Precision precision_;
+  bool bf16_pass_ = false;       // the last forward() ran its chunk-wide product in bf16
+  bool recurrent_bf16_ = false;  // ... and its per-step recurrent products
+  Bf16Matrix w_ih_bf16_, input_bf16_, gates_grad_bf16_, prev_h_bf16_;
+  Bf16Matrix w_hh_bf16_, step_bf16_;  // step_bf16_: one step's h_{t-1}, or its dgates
   Index steps_ = 0;
   Index sequences_ = 0;
   const S* input_data_ = nullptr;
