@@ -5,8 +5,10 @@
 namespace uavmarl {
 namespace {
 
-nn::MlpSpec trunk_spec(int observation_size, const std::vector<int>& hidden) {
+nn::MlpSpec trunk_spec(int observation_size, const std::vector<int>& hidden,
+                       nn::Precision precision) {
   nn::MlpSpec spec;
+  spec.precision = precision;
   spec.input_size = observation_size;
   spec.hidden_sizes.assign(hidden.begin(), hidden.end() - 1);
   spec.output_size = hidden.back();
@@ -18,11 +20,11 @@ nn::MlpSpec trunk_spec(int observation_size, const std::vector<int>& hidden) {
 
 template <class S>
 LstmActorCritic<S>::LstmActorCritic(int observation_size, const std::vector<int>& hidden,
-                                    int cell_size, uint64_t init_seed)
-    : trunk(params, "trunk", trunk_spec(observation_size, hidden)),
-      lstm(params, "lstm", hidden.back(), cell_size, true),
-      logits(params, "logits", cell_size, kActionCount, nn::Activation::kIdentity, true),
-      value(params, "value", cell_size, 1, nn::Activation::kIdentity, true) {
+                                    int cell_size, uint64_t init_seed, nn::Precision precision)
+    : trunk(params, "trunk", trunk_spec(observation_size, hidden, precision)),
+      lstm(params, "lstm", hidden.back(), cell_size, true, precision),
+      logits(params, "logits", cell_size, kActionCount, nn::Activation::kIdentity, true, precision),
+      value(params, "value", cell_size, 1, nn::Activation::kIdentity, true, precision) {
   Rng init_rng(init_seed);
   trunk.init_normc(init_rng, S(1), S(1));
   lstm.init_pytorch_default(init_rng);

@@ -10,6 +10,8 @@
 //     `_value_branch(self._features)`: the critic SHARES the trunk and the LSTM with the
 //     actor. PPO's vf_share_layers=False only adds a separate value MLP inside the
 //     wrapped FC net, which the wrapper never calls, so it changes nothing and is not built.
+// PRECISION (nn.precision) goes to the trunk, the LSTM and the heads (lstm.h says which of
+// the LSTM's products run in bf16); a double network is always double.
 // Templated so that the loss can be checked by finite differences in double.
 #pragma once
 
@@ -20,6 +22,7 @@
 #include "core/nn/lstm.h"
 #include "core/nn/mlp.h"
 #include "core/nn/parameter_set.h"
+#include "core/nn/precision.h"
 
 namespace uavmarl {
 
@@ -27,7 +30,7 @@ template <class S>
 struct LstmActorCritic {
   // Weights drawn from Rng(init_seed): trunk, LSTM, logits head, value head.
   LstmActorCritic(int observation_size, const std::vector<int>& hidden, int cell_size,
-                  uint64_t init_seed);
+                  uint64_t init_seed, nn::Precision precision = nn::Precision::kF32);
   nn::ParameterSet<S> params;
   nn::Mlp<S> trunk;     // observation -> hidden.back(), tanh on every layer
   nn::Lstm<S> lstm;     // trunk features -> h (cell_size)

@@ -18,6 +18,7 @@
 #include "core/io/attribute.h"
 #include "core/io/group.h"
 #include "core/nn/grad_clip.h"
+#include "core/nn/precision.h"
 #include "core/registry.h"
 #include "core/train/shaping_gamma.h"
 
@@ -54,7 +55,7 @@ PpoLstm::PpoLstm(const TrainContext& context)
       train_(train_settings_from(context.config)),
       rng_(derive_seed(context.seed, kSampleStream)),
       net_(Env::observation_size(context.env), config_.ppo.hidden, config_.cell_size,
-           derive_seed(context.seed, kInitStream)),
+           derive_seed(context.seed, kInitStream), nn::precision_from(context.config)),
       adam_(net_.params),
       envs_(context.env, context.scenario, train_.envs(), derive_seed(context.seed, kEnvStream)),
       kl_coeff_(config_.ppo.kl_coeff),
@@ -93,7 +94,8 @@ PpoLstm::PpoLstm(const TrainContext& context)
     part->batch.resize(obs_size_, cell_, config_.max_seq_len, static_cast<int>(slice));
     if (p > 0) {
       part->replica = std::make_unique<LstmActorCritic<float>>(
-          obs_size_, ppo.hidden, cell_, derive_seed(context.seed, kInitStream));
+          obs_size_, ppo.hidden, cell_, derive_seed(context.seed, kInitStream),
+          nn::precision_from(context.config));
       part->replica->params.copy_values_from(net_.params);
     }
     parts_.push_back(std::move(part));
