@@ -1,6 +1,7 @@
 // PPO in mixed precision (nn.precision = bf16, core/nn/precision.h) on the tiny world: it
 // learns as fp32 does, its curve has the same bits with 1 and 2 threads, a checkpoint
-// trained in one precision evaluates in the other, and result files say what ran. Where
+// trained in one precision evaluates in the other and repeats its evaluation, its first
+// iteration differs from f32's within 1% (bf16_runs.h), and result files say what ran. Where
 // the CPU lacks AMX, bf16 is refused with exit code 2 and auto falls back to f32.
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include "core/io/file.h"
 #include "core/io/table_io.h"
 #include "core/nn/precision.h"
+#include "tests/algorithms/bf16_runs.h"
 #include "tests/algorithms/tiny_world.h"
 #include "tests/support/run_command.h"
 
@@ -21,13 +23,6 @@ using test::kTinyWorld;
 const std::string kTinyPpo =
     " --algo ppo --ppo.lr 1e-3 --ppo.hidden 64,64 --ppo.num_epochs 8 --ppo.train_batch_size 2000 "
     "--train.workers 4 --quiet --seed 5";
-
-bool has_bf16() { return nn::detected_cpu_features().amx_usable(); }
-
-#define SKIP_WITHOUT_BF16()                                                                   \
-  if (!has_bf16()) {                                                                          \
-    GTEST_SKIP() << "this CPU cannot run bf16 (" << nn::detected_cpu_features().isa() << ")"; \
-  }
 
 TEST(PpoBf16, BeatsRandomClearlyOnTheTinyWorld) {
   SKIP_WITHOUT_BF16();
@@ -54,27 +49,21 @@ TEST(PpoBf16, SameSeedSameCurveWithOneOrTwoThreads) {
   test::expect_same_curve_bits(dir, 4);
 }
 
+TEST(PpoBf16, FirstIterationDiffersFromF32WithinOnePercent) {
+  SKIP_WITHOUT_BF16();
+  test::ScratchDir dir;
+  test::train_in_both_precisions(dir,
+                                 kTinyWorld + kTinyPpo + " --train.env_steps 2000 --episodes 2");
+  test::expect_first_iteration_close(dir, 0.01);
+}
+
 // The weights are fp32 in both precisions, so a checkpoint is the same either way.
 TEST(PpoBf16, CheckpointOfOnePrecisionEvaluatesInTheOther) {
   SKIP_WITHOUT_BF16();
   test::ScratchDir dir;
-  for (const char* precision : {"bf16", "f32"}) {
-    const auto r =
-        test::run_uavmarl("train " + kTinyWorld + kTinyPpo + " --nn.precision " + precision +
-                              " --train.env_steps 4000 --episodes 5 --out " + precision + ".h5",
-                          dir.path());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-  }
-  for (const auto& [trained, other] : {std::pair{"bf16", "f32"}, std::pair{"f32", "bf16"}}) {
-    const auto r = test::run_uavmarl(std::string("eval --checkpoint ") + trained + ".h5 " +
-                                         kTinyWorld + " --nn.precision " + other +
-                                         " --episodes 5 --seed 5 --quiet --out e.h5 --overwrite",
-                                     dir.path());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    auto file = h5::File::open_read_only(dir.file("e.h5"));
-    EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), other);
-    EXPECT_GT(test::eval_summary(dir.file("e.h5"), "episode_return_mean"), -1e9);
-  }
+  test::train_in_both_precisions(dir,
+                                 kTinyWorld + kTinyPpo + " --train.env_steps 4000 --episodes 5");
+  test::expect_checkpoints_evaluate_in_the_other_precision(dir, "5", "5");
 }
 
 // Runs everywhere: on a CPU without AMX bf16 is refused and auto is f32; with AMX, auto is
@@ -91,8 +80,8 @@ TEST(PpoPrecision, AutoResolvesByTheCpuAndBf16NeedsAmx) {
                         dir.path());
   ASSERT_EQ(automatic.exit_code, 0) << automatic.output;
   auto file = h5::File::open_read_only(dir.file("a.h5"));
-  EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), has_bf16() ? "bf16" : "f32");
-  if (has_bf16()) {
+  EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), test::cpu_runs_bf16() ? "bf16" : "f32");
+  if (test::cpu_runs_bf16()) {
     EXPECT_EQ(bf16.exit_code, 0) << bf16.output;
   } else {
     EXPECT_EQ(bf16.exit_code, 2) << bf16.output;
