@@ -71,15 +71,17 @@ struct VersusRandom {
 };
 
 // `uavmarl train` with TRAIN_ARGUMENTS on the tiny world into DIR/learned.h5, its final
-// evaluation over 200 episodes, and the random policy's over the same 200 episodes
+// evaluation over EPISODES episodes, and the random policy's over the same episodes
 // (seed 5). A failed command fails the test and returns NaNs.
-inline VersusRandom train_versus_random(const ScratchDir& dir, const std::string& train_arguments) {
+inline VersusRandom train_versus_random(const ScratchDir& dir, const std::string& train_arguments,
+                                        int episodes = 200) {
   VersusRandom v;
-  const auto trained = run_uavmarl("train " + kTinyWorld + " " + train_arguments +
-                                       " --episodes 200 --seed 5 --quiet --out learned.h5",
-                                   dir.path());
+  const std::string count = " --episodes " + std::to_string(episodes);
+  const auto trained = run_uavmarl(
+      "train " + kTinyWorld + " " + train_arguments + count + " --seed 5 --quiet --out learned.h5",
+      dir.path());
   const auto random = run_uavmarl(
-      "eval " + kTinyWorld + " --policy random --episodes 200 --seed 5 --quiet --out random.h5",
+      "eval " + kTinyWorld + " --policy random" + count + " --seed 5 --quiet --out random.h5",
       dir.path());
   EXPECT_EQ(trained.exit_code, 0) << trained.output;
   EXPECT_EQ(random.exit_code, 0) << random.output;
