@@ -143,30 +143,18 @@ void Lstm<S>::add_input_product(const ConstMatrixRef<S>& input, MatrixMap<S> gat
   add_product<S>(w_ih_->value, Op::kPlain, input, Op::kPlain, gates);
 }
 
-// GATES += W_hh H_PREV for one step's B columns, in bf16 when B is a bf16 batch.
+// OUT += op(W_hh) X for one step's B columns (forward: GATES += W_hh h_prev; backward:
+// dh += W_hh^T dgates), in bf16 when B is a bf16 batch, as forward decided for the chunk.
 template <class S>
-void Lstm<S>::add_recurrent_product(const MatrixMap<S>& h_prev, MatrixMap<S> gates) {
+void Lstm<S>::add_recurrent(Op op_w, const MatrixMap<S>& x, MatrixMap<S> out) {
   if constexpr (std::is_same_v<S, float>) {
     if (recurrent_bf16_) {
-      step_bf16_.assign(h_prev);
-      add_product_bf16(w_hh_bf16_, Op::kPlain, step_bf16_, Op::kPlain, gates);
+      step_bf16_.assign(x);
+      add_product_bf16(w_hh_bf16_, op_w, step_bf16_, Op::kPlain, out);
       return;
     }
   }
-  add_product<S>(w_hh_->value, Op::kPlain, h_prev, Op::kPlain, gates);
-}
-
-// DH += W_hh^T GRAD_GATES for one step's B columns, in the precision forward's steps had.
-template <class S>
-void Lstm<S>::add_recurrent_grad(const MatrixMap<S>& grad_gates, MatrixMap<S> dh) {
-  if constexpr (std::is_same_v<S, float>) {
-    if (recurrent_bf16_) {
-      step_bf16_.assign(grad_gates);
-      add_product_bf16(w_hh_bf16_, Op::kTransposed, step_bf16_, Op::kPlain, dh);
-      return;
-    }
-  }
-  add_product<S>(w_hh_->value, Op::kTransposed, grad_gates, Op::kPlain, dh);
+  add_product<S>(w_hh_->value, op_w, x, Op::kPlain, out);
 }
 
 template <class S>
@@ -182,7 +170,7 @@ void Lstm<S>::forward_step(Index t) {
   MatrixMap<S> tanh_c = tanh_cells_.columns(first, sequences_);
   MatrixMap<S> y = output_.columns(first, sequences_);
 
-  add_recurrent_product(h_prev, gates);
+  add_recurrent(Op::kPlain, h_prev, gates);
   activate_gates<S>(gates, hidden);
   update_cell<S>(gates, hidden, c_prev, c_next);
   tanh_c.array() = c_next.array().tanh();
@@ -270,7 +258,7 @@ void Lstm<S>::backward_step(Index t, const ConstMatrixRef<S>& output_grad) {
     }
   }
   dh.setZero();
-  add_recurrent_grad(grad_gates, dh);
+  add_recurrent(Op::kTransposed, grad_gates, dh);
   if (!mask_.empty()) {
     for (Index s = 0; s < sequences_; ++s) {
       if (!is_real(t, s)) dh.col(s) = carry_h.col(s);

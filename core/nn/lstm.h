@@ -101,8 +101,7 @@ class Lstm {
     return mask_.empty() || mask_[step * sequences_ + sequence] != 0;
   }
   void add_input_product(const ConstMatrixRef<S>& input, MatrixMap<S> gates);
-  void add_recurrent_product(const MatrixMap<S>& h_prev, MatrixMap<S> gates);
-  void add_recurrent_grad(const MatrixMap<S>& grad_gates, MatrixMap<S> dh);
+  void add_recurrent(Op op_w, const MatrixMap<S>& x, MatrixMap<S> out);
   void forward_step(Index t);
   void backward_step(Index t, const ConstMatrixRef<S>& output_grad);
   void accumulate_chunk_grads(const MatrixMap<S>& grad_gates);
