@@ -88,9 +88,9 @@ void declare_nn_keys(config::Schema& schema) {
   schema.add(config::choice_key(
       "nn.precision", "f32", {"auto", "f32", "bf16"},
       "Matrix products of every built-in algorithm's dense and LSTM layers, batches of more "
-      "than 16 columns (acting for one fleet stays fp32): bf16 inputs with fp32 accumulation and fp32 weights, or fp32; auto: bf16 where the "
-      "CPU has AMX (f32 by default, so that a configuration gives the same bits on every "
-      "machine)"));
+      "than 16 columns (acting for one fleet stays fp32): bf16 inputs with fp32 accumulation "
+      "and fp32 weights, or fp32; auto: bf16 where the CPU has AMX (f32 by default, so that "
+      "a configuration gives the same bits on every machine)"));
 }
 
 Precision precision_from(const config::Config& config) {
