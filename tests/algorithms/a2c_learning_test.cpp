@@ -35,11 +35,7 @@ TEST(A2cLearning, BeatsRandomClearlyOnTheTinyWorld) {
   EXPECT_TRUE(h5::exists(file, "train/checkpoint/parameters/actor/0/weight"));
   EXPECT_TRUE(h5::exists(file, "train/checkpoint/parameters/critic/0/weight"));
 
-  const auto again = test::run_uavmarl("eval --checkpoint learned.h5 " + test::kTinyWorld +
-                                           " --episodes 200 --seed 5 --quiet --out again.h5",
-                                       dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(test::eval_summary(dir.file("again.h5"), "episode_return_mean"), v.learned_return);
+  test::expect_checkpoint_repeats_its_evaluation(dir, "learned.h5", 200);
 }
 
 TEST(A2cLearning, SameSeedSameCurveWithOneOrTwoThreads) {

@@ -92,7 +92,7 @@ TEST_P(Bf16Training, CheckpointOfOnePrecisionEvaluatesInTheOther) {
   test::ScratchDir dir;
   test::train_in_both_precisions(
       dir, kTinyWorld + l.settings + " --train.env_steps " + l.thread_steps + " --episodes 5");
-  test::expect_checkpoints_evaluate_in_the_other_precision(dir, "5", "5");
+  test::expect_checkpoints_evaluate_in_the_other_precision(dir, 5);
 }
 
 TEST_P(Bf16Training, BeatsRandomClearlyOnTheTinyWorld) {

@@ -58,26 +58,18 @@ inline void expect_first_iteration_close(const ScratchDir& dir, double tolerance
   }
 }
 
-// Each of DIR/f32.h5 and DIR/bf16.h5 (trained with TRAIN_SEED and EPISODES final episodes)
+// Each of DIR/f32.h5 and DIR/bf16.h5 (trained with seed 5 and EPISODES final episodes)
 // evaluated with `eval --checkpoint` in the other precision: the result records the
 // precision that ran, and, as the weights are fp32 masters and acting on 2 UAVs is fp32 in
 // either precision, repeats the file's own final evaluation exactly.
 inline void expect_checkpoints_evaluate_in_the_other_precision(const ScratchDir& dir,
-                                                               const std::string& train_seed,
-                                                               const std::string& episodes) {
+                                                               int episodes) {
   for (const auto& [trained, other] : {std::pair{"bf16", "f32"}, std::pair{"f32", "bf16"}}) {
-    const auto r = run_uavmarl(std::string("eval --checkpoint ") + trained + ".h5 " + kTinyWorld +
-                                   " --nn.precision " + other + " --episodes " + episodes +
-                                   " --seed " + train_seed + " --quiet --out e.h5 --overwrite",
-                               dir.path());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    {
-      auto file = h5::File::open_read_only(dir.file("e.h5"));
-      EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), other);
-    }
-    EXPECT_EQ(eval_summary(dir.file("e.h5"), "episode_return_mean"),
-              eval_summary(dir.file(std::string(trained) + ".h5"), "episode_return_mean"))
-        << trained << " evaluated in " << other;
+    expect_checkpoint_repeats_its_evaluation(dir, std::string(trained) + ".h5", episodes,
+                                             std::string(" --nn.precision ") + other);
+    if (::testing::Test::HasFatalFailure()) return;
+    auto file = h5::File::open_read_only(dir.file("again.h5"));
+    EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), other);
   }
 }
 

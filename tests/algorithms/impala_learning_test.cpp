@@ -49,11 +49,7 @@ TEST_P(AsyncLearning, BeatsRandomClearlyOnTheTinyWorld) {
   EXPECT_GT(learned_success, random_success + 0.5) << learned_success << " vs " << random_success;
 
   // eval --checkpoint rebuilds the policy from the file and repeats the final evaluation.
-  const auto again = test::run_uavmarl("eval --checkpoint trained.h5 " + kTinyWorld +
-                                           " --episodes 100 --seed 5 --quiet --out again.h5",
-                                       dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"), learned_return);
+  test::expect_checkpoint_repeats_its_evaluation(dir, "trained.h5", 100);
 }
 
 INSTANTIATE_TEST_SUITE_P(ImpalaAndAppo, AsyncLearning, ::testing::Values("impala", "appo"));

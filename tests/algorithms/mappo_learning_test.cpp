@@ -39,11 +39,7 @@ TEST(MappoLearning, BeatsRandomClearlyOnTheTinyWorld) {
   const auto algorithm = h5::open_group(file, "train/checkpoint");
   EXPECT_EQ(h5::read_double_attr(algorithm, "value_norm_count"), 120000.0 * 2);  // agent steps
 
-  const auto again = test::run_uavmarl("eval --checkpoint learned.h5 " + kTinyWorld +
-                                           " --episodes 200 --seed 5 --quiet --out again.h5",
-                                       dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(test::eval_summary(dir.file("again.h5"), "episode_return_mean"), v.learned_return);
+  test::expect_checkpoint_repeats_its_evaluation(dir, "learned.h5", 200);
 }
 
 TEST(MappoCommand, TrainWritesAFileAndEvalCheckpointPlaysIt) {

@@ -42,11 +42,7 @@ TEST(PpoLargeLearning, BeatsRandomClearlyOnTheTinyWorld) {
     EXPECT_TRUE(h5::exists(file, std::string("train/checkpoint/parameters/") + tensor)) << tensor;
   EXPECT_FALSE(h5::exists(file, "train/checkpoint/parameters/actor"));
 
-  const auto again = test::run_uavmarl("eval --checkpoint learned.h5 " + test::kTinyWorld +
-                                           " --episodes 200 --seed 5 --quiet --out again.h5",
-                                       dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(test::eval_summary(dir.file("again.h5"), "episode_return_mean"), v.learned_return);
+  test::expect_checkpoint_repeats_its_evaluation(dir, "learned.h5", 200);
 }
 
 // A checkpoint written before ppo_large.vf_normalize existed stores a configuration without
@@ -66,12 +62,7 @@ TEST(PpoLargeCheckpoint, FromBeforeValueNormalisationStillLoads) {
     auto file = h5::File::open_read_only(dir.file("old.h5"));
     ASSERT_FALSE(h5::has_attr(h5::open_group(file, "train/checkpoint"), "value_norm_count"));
   }
-  const auto again = test::run_uavmarl("eval --checkpoint old.h5 " + test::kTinyWorld +
-                                           " --episodes 10 --seed 5 --quiet --out again.h5",
-                                       dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(test::eval_summary(dir.file("again.h5"), "episode_return_mean"),
-            test::eval_summary(dir.file("old.h5"), "episode_return_mean"));
+  test::expect_checkpoint_repeats_its_evaluation(dir, "old.h5", 10);
 }
 
 }  // namespace

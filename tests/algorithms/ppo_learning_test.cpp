@@ -54,11 +54,7 @@ TEST(PpoLearning, BeatsRandomClearlyOnTheTinyWorld) {
   EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "ppo");
 
   // eval --checkpoint rebuilds the policy from the file and repeats the final evaluation.
-  const auto again = test::run_uavmarl(
-      "eval --checkpoint ppo.h5 " + kTinyWorld + " --episodes 200 --seed 5 --quiet --out again.h5",
-      dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"), ppo_return);
+  test::expect_checkpoint_repeats_its_evaluation(dir, "ppo.h5", 200);
 
   // Bad checkpoints: another fleet size, a file without a checkpoint, a truncated file.
   const auto other_fleet = test::run_uavmarl(
@@ -143,12 +139,7 @@ TEST(PpoTraining, ObsNormalizeKeepsMomentsThatEvaluationActsThrough) {
   ASSERT_EQ(mean.dims.size(), 1u);
   EXPECT_EQ(mean.dims[0], h5::read_array<double>(checkpoint, "obs_norm_m2").dims[0]);
   EXPECT_GT(mean.dims[0], 20u);  // one per observation feature
-  const auto again = test::run_uavmarl(
-      "eval --checkpoint t1.h5 " + kTinyWorld + " --episodes 20 --seed 5 --quiet --out again.h5",
-      dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"),
-            summary(dir.file("t1.h5"), "episode_return_mean"));
+  test::expect_checkpoint_repeats_its_evaluation(dir, "t1.h5", 20);
 }
 
 }  // namespace

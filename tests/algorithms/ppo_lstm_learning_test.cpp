@@ -62,11 +62,7 @@ TEST(PpoLstmLearning, BeatsRandomClearlyOnTheTinyWorld) {
   EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "ppo-lstm");
 
   // eval --checkpoint rebuilds the policy from the file and repeats the final evaluation.
-  const auto again = test::run_uavmarl(
-      "eval --checkpoint lstm.h5 " + kTinyWorld + " --episodes 200 --seed 5 --quiet --out again.h5",
-      dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"), lstm_return);
+  test::expect_checkpoint_repeats_its_evaluation(dir, "lstm.h5", 200);
 
   // Another fleet size changes the observation: refused, naming the key.
   const auto other_fleet = test::run_uavmarl(
@@ -101,12 +97,7 @@ TEST(PpoLstmLearning, VfNormalizeKeepsRunningMomentsOnlyWhenOn) {
   EXPECT_FALSE(h5::has_attr(h5::open_group(off, "train/checkpoint"), "value_norm_count"));
   EXPECT_NE(summary(dir.file("t1.h5"), "episode_return_mean"),
             summary(dir.file("plain.h5"), "episode_return_mean"));
-  const auto again = test::run_uavmarl(
-      "eval --checkpoint t1.h5 " + kTinyWorld + " --episodes 5 --seed 5 --quiet --out again.h5",
-      dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"),
-            summary(dir.file("t1.h5"), "episode_return_mean"));
+  test::expect_checkpoint_repeats_its_evaluation(dir, "t1.h5", 5);
 }
 
 // A checkpoint written before ppo_lstm.vf_normalize existed (no such key in its stored
@@ -121,12 +112,7 @@ TEST(PpoLstmLearning, CheckpointFromBeforeValueNormalisationStillLoads) {
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
   ASSERT_TRUE(
       test::erase_stored_config_line(dir.file("old.h5"), "ppo_lstm", "vf_normalize = false\n"));
-  const auto again = test::run_uavmarl(
-      "eval --checkpoint old.h5 " + kTinyWorld + " --episodes 5 --seed 5 --quiet --out again.h5",
-      dir.path());
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(summary(dir.file("again.h5"), "episode_return_mean"),
-            summary(dir.file("old.h5"), "episode_return_mean"));
+  test::expect_checkpoint_repeats_its_evaluation(dir, "old.h5", 5);
 }
 
 TEST(PpoLstmLearning, BadKeysExitTwo) {

@@ -65,6 +65,21 @@ inline void expect_same_curve_bits(const ScratchDir& dir, size_t rows) {
   }
 }
 
+// `uavmarl eval --checkpoint FILE` on the tiny world in DIR (EPISODES episodes, seed 5, and
+// EXTRA arguments) into DIR/again.h5: it must succeed and repeat FILE's own final
+// evaluation (trained with seed 5 and as many episodes) exactly.
+inline void expect_checkpoint_repeats_its_evaluation(const ScratchDir& dir, const std::string& file,
+                                                     int episodes, const std::string& extra = "") {
+  const auto again =
+      run_uavmarl("eval --checkpoint " + file + " " + kTinyWorld + extra + " --episodes " +
+                      std::to_string(episodes) + " --seed 5 --quiet --out again.h5 --overwrite",
+                  dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(eval_summary(dir.file("again.h5"), "episode_return_mean"),
+            eval_summary(dir.file(file), "episode_return_mean"))
+      << file << " evaluated again" << extra;
+}
+
 struct VersusRandom {
   double learned_return = 0, random_return = 0;
   double learned_success = 0, random_success = 0;
