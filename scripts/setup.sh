@@ -7,16 +7,24 @@ packages=(
   g++ cmake ninja-build git pkg-config
   libeigen3-dev libboost-dev libboost-program-options-dev
   libhdf5-dev hdf5-tools libtbb-dev libgtest-dev libdnnl-dev
+  # oneDNN's CMake package looks for OpenCL; libdnnl-dev only recommends its headers
+  ocl-icd-opencl-dev
   python3 python3-h5py python3-pandas python3-matplotlib
   # serve: Beast is part of libboost-dev; JSON; the page's browser test
   nlohmann-json3-dev chromium
   # the Python module and its PyTorch example; episode videos
   python3-dev python3-numpy python3-pybind11 pybind11-dev python3-torch python3-pil ffmpeg
-  # cities from OpenStreetMap
-  libosmium2-dev osmium-tool
+  # cities from OpenStreetMap; bzip2 for .osm.bz2 extracts (gzip is in every Debian)
+  libosmium2-dev osmium-tool bzip2
   # the Slurm test: a one-node cluster on localhost
   slurm-wlm munge
 )
+
+# --list prints the packages and changes nothing (tests/setup/setup_packages_test.py reads it).
+if [ "${1:-}" = "--list" ]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for package in "${packages[@]}"; do
