@@ -18,6 +18,50 @@ target_sources(uavmarl_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/python/batch_en
                                      ${CMAKE_SOURCE_DIR}/plugins/python/batch_policy.cpp)
 gtest_discover_tests(uavmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The programs the tests run besides uavmarl, found in Debian's system folders only (not
+# /usr/local, not a user's PATH): their paths land in the cache, where the set-up check
+# below maps each to the package that brings it, and the C++ tests run them through these
+# paths alone (tests/support/programs.h). The Python tests run the same programs from PATH.
+set(UAVMARL_TEST_PROGRAMS
+  python3                                            # h5py, pandas, the results/ scripts
+  osmium gzip bzip2                                  # OSM extracts in every format
+  ffmpeg ffprobe                                     # episode videos
+  chromium                                           # the serve page's browser test
+  munged slurmctld slurmd sbatch scontrol squeue scancel sinfo)  # the Slurm test
+set(UAVMARL_TEST_PROGRAM_PATHS "")
+foreach(program ${UAVMARL_TEST_PROGRAMS})
+  string(TOUPPER "UAVMARL_TEST_PROGRAM_${program}" variable)
+  find_program(${variable} ${program} PATHS /usr/bin /usr/sbin /bin /sbin NO_DEFAULT_PATH)
+  set(path "${${variable}}")
+  if(NOT path)
+    message(STATUS "tests: ${program} not found; the tests that run it skip "
+                   "(UAVMARL_REQUIRE_TOOLS=1 fails them)")
+    set(path "")
+  endif()
+  list(APPEND UAVMARL_TEST_PROGRAM_PATHS "${program}=${path}")
+endforeach()
+string(JOIN "|" UAVMARL_TEST_PROGRAM_DEFINE ${UAVMARL_TEST_PROGRAM_PATHS})
+target_compile_definitions(uavmarl_tests PRIVATE
+  UAVMARL_TEST_PROGRAMS="${UAVMARL_TEST_PROGRAM_DEFINE}")
+
+# Set-up: every header, library, CMake file, program and Python module the build, the
+# tests and the documented commands used comes from a package scripts/setup.sh installs or
+# a hard dependency of one (tests/setup/setup_packages_test.py). It reads what the build
+# recorded, so it needs the build, not the other tests.
+add_test(NAME setup_packages
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/setup/setup_packages_test.py
+                 --build ${CMAKE_BINARY_DIR} --source ${CMAKE_SOURCE_DIR})
+# The check of the check: without ocl-icd-opencl-dev in setup.sh's list (the package a new
+# machine once lacked), it must fail and name oneDNN's OpenCL library.
+add_test(NAME setup_packages_names_a_missing_package
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/setup/setup_packages_test.py
+                 --build ${CMAKE_BINARY_DIR} --source ${CMAKE_SOURCE_DIR}
+                 --without ocl-icd-opencl-dev)
+set_tests_properties(setup_packages_names_a_missing_package PROPERTIES
+  PASS_REGULAR_EXPRESSION "missing: [^\n]*libOpenCL[^\n]*from ocl-icd-opencl-dev")
+set_tests_properties(setup_packages setup_packages_names_a_missing_package PROPERTIES
+  TIMEOUT 300 LABELS setup)
+
 # Plug-ins the loader tests load: one good, three broken in different ways.
 foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)
   add_library(test_plugin_${fixture} MODULE plugins/fixtures/${fixture}.cc)
@@ -59,7 +103,7 @@ foreach(test_file ${UAVMARL_PYTHON_TESTS})
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;UAVMARL_BINARY=$<TARGET_FILE:uavmarl>;UAVMARL_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
   else()
     add_test(NAME python.${test_module}
-             COMMAND sh -c "echo 'skipped: the Python module was not built'; exit 77")
+             COMMAND sh -c "echo 'skipped: the Python module was not built'; [ \"$UAVMARL_REQUIRE_TOOLS\" = 1 ] && exit 1; exit 77")
     set_tests_properties(python.${test_module} PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endforeach()

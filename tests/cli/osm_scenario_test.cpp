@@ -10,6 +10,7 @@
 #include "core/env/env_config.h"
 #include "core/env/scenario.h"
 #include "tests/support/osm_test_city.h"
+#include "tests/support/programs.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
@@ -38,8 +39,6 @@ std::vector<std::string> rows_of(const std::string& csv) {
   }
   return rows;
 }
-
-bool has_osmium_tool() { return run_shell("command -v osmium >/dev/null 2>&1").exit_code == 0; }
 
 class OsmScenario : public ::testing::Test {
  protected:
@@ -115,9 +114,11 @@ TEST_F(OsmScenario, ImportIsReproducible) {
 }
 
 TEST_F(OsmScenario, PbfConvertedByOsmiumGivesTheSameRows) {
-  if (!has_osmium_tool()) GTEST_SKIP() << "osmium-tool is not installed";
+  UAVMARL_REQUIRE_TOOLS({"osmium"});
+  const std::string osmium = test::program("osmium");
   ASSERT_EQ(
-      run_shell("cd '" + dir_.path() + "' && osmium cat city.osm -o city.osm.pbf 2>&1").exit_code,
+      run_shell("cd '" + dir_.path() + "' && " + osmium + " cat city.osm -o city.osm.pbf 2>&1")
+          .exit_code,
       0);
   ASSERT_EQ(import().exit_code, 0);
   const std::string from_xml = read_text(dir_.file("city.csv"));
@@ -133,7 +134,7 @@ TEST_F(OsmScenario, PbfConvertedByOsmiumGivesTheSameRows) {
 
   // osmium-tool can also write lz4 blocks, which libosmium reads when built with lz4.
   ASSERT_EQ(run_shell("cd '" + dir_.path() +
-                      "' && osmium cat city.osm -o lz4.osm.pbf -f pbf,pbf_compression=lz4 2>&1")
+                      "' && " + osmium + " cat city.osm -o lz4.osm.pbf -f pbf,pbf_compression=lz4 2>&1")
                 .exit_code,
             0);
   const auto lz4 = import("--overwrite", "lz4.osm.pbf");
@@ -142,13 +143,10 @@ TEST_F(OsmScenario, PbfConvertedByOsmiumGivesTheSameRows) {
 }
 
 TEST_F(OsmScenario, CompressedXmlGivesTheSameRows) {
-  for (const char* tool : {"gzip", "bzip2"}) {
-    if (run_shell(std::string("command -v ") + tool + " >/dev/null 2>&1").exit_code != 0) {
-      GTEST_SKIP() << tool << " is not installed";
-    }
-  }
-  ASSERT_EQ(run_shell("cd '" + dir_.path() +
-                      "' && gzip -c city.osm > city.osm.gz && bzip2 -c city.osm > city.osm.bz2")
+  UAVMARL_REQUIRE_TOOLS({"gzip", "bzip2"});
+  ASSERT_EQ(run_shell("cd '" + dir_.path() + "' && " + test::program("gzip") +
+                      " -c city.osm > city.osm.gz && " + test::program("bzip2") +
+                      " -c city.osm > city.osm.bz2")
                 .exit_code,
             0);
   for (const char* extract : {"city.osm.gz", "city.osm.bz2"}) {

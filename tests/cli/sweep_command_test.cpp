@@ -21,6 +21,7 @@
 #include "core/run/train_job.h"
 #include "tests/algorithms/tiny_world.h"
 #include "tests/support/background_run.h"
+#include "tests/support/programs.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
@@ -289,9 +290,7 @@ TEST(SweepCommand, AnExperimentFileDescribesAWholeSweep) {
 }
 
 TEST(SweepCommand, SummaryIsACleanDataFrame) {
-  if (std::system("/usr/bin/python3 -c 'import h5py, pandas' > /dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "/usr/bin/python3 lacks h5py or pandas";
-  }
+  UAVMARL_REQUIRE_TOOLS({"python3"}, {"h5py", "pandas"});
   test::ScratchDir dir;
   ASSERT_EQ(test::run_uavmarl(kHeuristic + " --axis mission.max_steps=90", dir.path()).exit_code,
             0);
@@ -343,7 +342,8 @@ TEST(SweepCommand, SigkillAtAnyMomentThenTheSameCommandFinishesEveryCell) {
   expect_same_sweep(folder(dir, "whole"), cut);
 }
 
-// Whether this build's `uavmarl train` can checkpoint (it needs the environments' state).
+// Whether `uavmarl train` runs on the tiny world at all, asked once: a trainer that fails
+// shows as this one clear message instead of a cascade of resume mismatches.
 bool training_works() {
   static const bool works = [] {
     test::ScratchDir dir;
@@ -361,7 +361,8 @@ bool training_works() {
 class SweepLearningInterrupt : public ::testing::TestWithParam<int> {};
 
 TEST_P(SweepLearningInterrupt, MidTrainingThenTheSameCommandResumesBitForBit) {
-  if (!training_works()) GTEST_SKIP() << "uavmarl train cannot checkpoint in this build";
+  // Training is part of every build: a build that cannot train fails here, not skips.
+  ASSERT_TRUE(training_works()) << "uavmarl train failed on the tiny world";
   const int signal = GetParam();
   test::ScratchDir dir;
   const auto whole =

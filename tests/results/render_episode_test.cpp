@@ -14,6 +14,7 @@
 
 #include "core/io/file.h"
 #include "core/io/table_io.h"
+#include "tests/support/programs.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
@@ -33,7 +34,7 @@ long frame_count(const std::string& path) {
   const std::string count =
       path.ends_with(".gif") ? "/usr/bin/python3 -c \"from PIL import Image; print(Image.open('" +
                                    path + "').n_frames)\""
-                             : "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                             : test::program("ffprobe") + " -v error -count_frames -select_streams v:0 -show_entries "
                                "stream=nb_read_frames -of csv=p=0 '" +
                                    path + "'";
   const auto r = test::run_shell(count + " 2>&1");
@@ -43,8 +44,6 @@ long frame_count(const std::string& path) {
   return end != r.output.c_str() ? frames : -1;
 }
 
-bool have_ffmpeg() { return test::run_shell("command -v ffmpeg >/dev/null 2>&1").exit_code == 0; }
-bool have_ffprobe() { return test::run_shell("command -v ffprobe >/dev/null 2>&1").exit_code == 0; }
 
 // The frames drawn for an episode of STEPS steps: states 0, EVERY, 2 EVERY ... and STEPS.
 long expected_frames(int64_t steps, int64_t every) {
@@ -103,16 +102,14 @@ TEST_F(RenderEpisode, DefaultsToEpisodeZeroBesideTheFile) {
 }
 
 TEST_F(RenderEpisode, WritesAnMp4WithFfmpeg) {
-  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg is not installed";
+  UAVMARL_REQUIRE_TOOLS({"ffmpeg", "ffprobe"});
   // 75 dpi makes 787.5 x 525 pixels: odd sizes, which the encoder cannot take as they are.
   const auto r = run_render("greedy.h5 --out e0.mp4 --dpi 75 --fps 10", dir_->path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string mp4 = dir_->file("e0.mp4");
   ASSERT_TRUE(fs::exists(mp4)) << r.output;
   EXPECT_GT(fs::file_size(mp4), 1000u);
-  if (have_ffprobe()) {
-    EXPECT_EQ(frame_count(mp4), expected_frames(steps_[0], 1));
-  }
+  EXPECT_EQ(frame_count(mp4), expected_frames(steps_[0], 1));
 }
 
 TEST_F(RenderEpisode, RefusesAnEpisodeThatWasNotRecordedListingTheRecordedOnes) {

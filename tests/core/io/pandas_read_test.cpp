@@ -9,17 +9,13 @@
 #include "core/io/attribute.h"
 #include "core/io/file.h"
 #include "core/io/table_io.h"
+#include "tests/support/programs.h"
 #include "tests/support/scratch_dir.h"
 
 namespace uavmarl::h5 {
 namespace {
 
 constexpr const char* kPython = "/usr/bin/python3";
-
-bool python_has_h5py_and_pandas() {
-  const std::string command = std::string(kPython) + " -c 'import h5py, pandas' > /dev/null 2>&1";
-  return std::system(command.c_str()) == 0;
-}
 
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -29,7 +25,7 @@ std::string read_text(const std::filesystem::path& path) {
 }
 
 TEST(PandasRead, WrittenTableIsACleanDataFrame) {
-  if (!python_has_h5py_and_pandas()) GTEST_SKIP() << kPython << " lacks h5py or pandas";
+  UAVMARL_REQUIRE_TOOLS({"python3"}, {"h5py", "pandas"});
   const test::ScratchDir dir;
   const auto h5_path = dir / "run.h5";
   const auto out_path = dir / "frame.txt";
