@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Runs the README's two commands, as a new user would, in a brand-new Debian 12 root made
+# here with mmdebstrap (--variant=apt: the Essential packages and apt, nothing else), and
+# prints each step's time. Run it before changing set-up: a machine that built the project
+# before proves nothing, since what was installed by hand there hides what setup.sh lacks.
+#
+#   scripts/fresh-debian.sh [--keep] [--root DIR]
+#
+# Needs root, network access to the package archive (this machine's apt sources are used),
+# about 6 GiB of disk in DIR (default: a new folder under /var/tmp), and 20-30 minutes on
+# two cores. --keep leaves the root in place for a look afterwards. Not part of CI, which
+# cannot reach the archive for a whole new system; tests/setup/setup_packages_test.py is
+# what CI checks instead.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+keep=false
+root=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --keep) keep=true ;;
+    --root) root="$2"; shift ;;
+    *) echo "fresh-debian.sh: unknown option '$1' (allowed: --keep, --root DIR)" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ "$(id -u)" -eq 0 ] || { echo "fresh-debian.sh: needs root (mmdebstrap, mount, chroot)" >&2; exit 2; }
+[ -n "$root" ] || root=$(mktemp -d /var/tmp/uavmarl-fresh.XXXXXX)
+
+elapsed() { printf '%s: %d s\n' "$1" "$(($(date +%s) - $2))"; }
+
+if ! command -v mmdebstrap >/dev/null; then
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq mmdebstrap >/dev/null
+fi
+
+mounted=()
+cleanup() {
+  for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[i]}" 2>/dev/null || true; done
+  if [ "$keep" = false ]; then rm -rf --one-file-system "$root"; else echo "root kept: $root"; fi
+}
+trap cleanup EXIT
+
+# This machine's apt sources, each file pasted into the root's as it is (one-line or deb822).
+mirrors=()
+for file in /etc/apt/sources.list /etc/apt/sources.list.d/*.list /etc/apt/sources.list.d/*.sources; do
+  [ -f "$file" ] && grep -qv '^\s*\(#\|$\)' "$file" && mirrors+=("$file")
+done
+start=$(date +%s)
+rm -rf "$root"
+mmdebstrap --quiet --variant=apt bookworm "$root" "${mirrors[@]}"
+elapsed "mmdebstrap --variant=apt bookworm" "$start"
+
+# What an installed system has and a bare root lacks: a name for localhost, a resolver.
+printf '127.0.0.1\tlocalhost\n::1\t\tlocalhost ip6-localhost ip6-loopback\n' > "$root/etc/hosts"
+cp /etc/resolv.conf "$root/etc/resolv.conf"
+for fs in proc sys dev dev/pts; do
+  mkdir -p "$root/$fs"
+  mount --bind "/$fs" "$root/$fs"
+  mounted+=("$root/$fs")
+done
+
+# The working tree as it is (tracked and untracked files git does not ignore).
+mkdir -p "$root/root/uavmarl"
+git ls-files -co --exclude-standard -z | tar --null -T - -cf - | tar -xf - -C "$root/root/uavmarl"
+
+# The README's two commands, exactly as it writes them, one step of each at a time.
+mapfile -t commands < <(awk '/^```sh$/{block=1; next} /^```/{block=0} block && !/^#/' README.md | head -2)
+[ ${#commands[@]} -eq 2 ] || { echo "fresh-debian.sh: README.md has no two opening commands" >&2; exit 1; }
+status=0
+for command in "${commands[@]}"; do
+  echo "== $command"
+  mapfile -t steps < <(sed 's/ && /\n/g' <<< "$command")
+  for step in "${steps[@]}"; do
+    step_start=$(date +%s)
+    if ! chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
+         TERM=dumb bash -c "cd /root/uavmarl && $step" > "$root/step.log" 2>&1; then
+      tail -40 "$root/step.log"
+      elapsed "FAILED $step" "$step_start"
+      status=1
+      break 2
+    fi
+    tail -16 "$root/step.log"
+    elapsed "$step" "$step_start"
+  done
+done
+elapsed "all" "$start"
+exit $status
