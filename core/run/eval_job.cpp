@@ -39,17 +39,14 @@ EvalJobResult run_eval_job(const EvalJob& job) {
   EvalJobResult result;
   result.fleet_size = env.fleet_size;
   result.scenario_origin = scenario->origin();
-  LoadedCheckpoint trained;
   PolicyFactory make_policy;
   if (!job.checkpoint.empty()) {
     const std::string precision =
         config.schema().contains("nn.precision") ? config.get_text("nn.precision") : "";
-    trained =
-        load_checkpoint(job.checkpoint, *job.registry, config.schema(), env, scenario, precision);
-    result.policy = trained.algorithm;
-    make_policy = [&](const PolicyContext& c) {
-      return trained.trained->make_policy(c.stochastic);
-    };
+    auto trained = std::make_shared<const LoadedCheckpoint>(
+        load_checkpoint(job.checkpoint, *job.registry, config.schema(), env, scenario, precision));
+    result.policy = trained->algorithm;
+    make_policy = checkpoint_policy_factory(std::move(trained));
   } else {
     const PolicyEntry& policy = job.registry->policy(settings.policy);
     result.policy = policy.name;

@@ -14,10 +14,7 @@ ServePolicy serve_policy(const Registry& registry, const config::Config& config,
     policy.checkpoint = std::make_shared<LoadedCheckpoint>(load_checkpoint(
         checkpoint_path, registry, config.schema(), env, std::move(scenario), precision));
     policy.name = policy.checkpoint->algorithm;
-    std::shared_ptr<LoadedCheckpoint> trained = policy.checkpoint;
-    policy.make = [trained](const PolicyContext& c) {
-      return trained->trained->make_policy(c.stochastic);
-    };
+    policy.make = checkpoint_policy_factory(policy.checkpoint);
     return policy;
   }
   const PolicyEntry& entry = registry.policy(config::eval_settings_from(config).policy);

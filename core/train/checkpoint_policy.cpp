@@ -41,7 +41,31 @@ void check_observation_keys(const std::string& path, const config::Config& store
                    ", which set what its observations mean; evaluate it with the same:" + fix);
 }
 
+// A trained policy and the checkpoint whose weights it reads, released in that order.
+class CheckpointPolicy final : public Policy {
+ public:
+  CheckpointPolicy(std::shared_ptr<const LoadedCheckpoint> checkpoint, bool stochastic)
+      : checkpoint_(std::move(checkpoint)), policy_(checkpoint_->trained->make_policy(stochastic)) {}
+  void begin_episode(const Env& env, uint64_t episode_seed) override {
+    policy_->begin_episode(env, episode_seed);
+  }
+  void act(const Env& env, std::span<const float> observations,
+           std::span<int8_t> actions) override {
+    policy_->act(env, observations, actions);
+  }
+
+ private:
+  std::shared_ptr<const LoadedCheckpoint> checkpoint_;  // declared first: outlives policy_
+  std::unique_ptr<Policy> policy_;
+};
+
 }  // namespace
+
+PolicyFactory checkpoint_policy_factory(std::shared_ptr<const LoadedCheckpoint> checkpoint) {
+  return [checkpoint = std::move(checkpoint)](const PolicyContext& context) {
+    return std::make_unique<CheckpointPolicy>(checkpoint, context.stochastic);
+  };
+}
 
 LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& registry,
                                  const config::Schema& schema, const EnvConfig& env,

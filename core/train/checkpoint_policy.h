@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/algorithm.h"
+#include "core/policy.h"
 #include "core/registry.h"
 
 namespace uavmarl {
@@ -26,5 +27,11 @@ LoadedCheckpoint load_checkpoint(const std::string& path, const Registry& regist
                                  const config::Schema& schema, const EnvConfig& env,
                                  std::shared_ptr<const Scenario> scenario,
                                  const std::string& precision = "");
+
+// The trained policy of CHECKPOINT, as a factory whose every policy keeps CHECKPOINT alive.
+// A trained policy borrows its network's parameters from the algorithm that made it
+// (PolicyValueNet::share_parameters), so a policy that outlived the checkpoint would read
+// freed weights: `serve --checkpoint` once kept only the policy, and crashed at its first step.
+PolicyFactory checkpoint_policy_factory(std::shared_ptr<const LoadedCheckpoint> checkpoint);
 
 }  // namespace uavmarl

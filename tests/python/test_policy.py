@@ -3,6 +3,7 @@ loads it, acting on observations and on environments; on a VecEnv of seed S it p
 episodes of `uavmarl eval --checkpoint --seed S`, most likely or sampled actions; heuristics
 act through the environment; bad files get the CLI's messages."""
 
+import os
 import unittest
 
 import h5py
@@ -14,14 +15,26 @@ import support
 
 SEED = 3
 EPISODES = 6
-# PPO and PPO-LSTM on the tiny world, well under a second each (tests/results/plot_train_test.cpp).
+# Every built-in algorithm on the tiny world, a second or two each: serve once crashed on the
+# checkpoint of every one of them while no test loaded more than two.
 TRAIN = {
     "ppo": ["--algo", "ppo", "--ppo.hidden", "32,32", "--ppo.num_epochs", "2",
             "--ppo.train_batch_size", "500", "--train.env_steps", "3000"],
     "ppo-lstm": ["--algo", "ppo-lstm", "--ppo_lstm.hidden", "32", "--ppo_lstm.cell_size", "16",
                  "--ppo_lstm.num_epochs", "2", "--ppo_lstm.train_batch_size", "500",
                  "--train.env_steps", "2000"],
+    "ppo-large": ["--algo", "ppo-large", "--ppo_large.hidden", "32,32", "--ppo_large.num_epochs",
+                  "2", "--ppo_large.train_batch_size", "500", "--train.env_steps", "2000"],
+    "mappo": ["--algo", "mappo", "--mappo.hidden", "32,32", "--mappo.num_epochs", "2",
+              "--mappo.train_batch_size", "500", "--train.env_steps", "2000"],
+    "a2c": ["--algo", "a2c", "--a2c.hidden", "32,32", "--train.env_steps", "2000"],
+    "impala": ["--algo", "impala", "--impala.hidden", "32,32", "--impala.train_batch_size", "100",
+               "--train.env_steps", "1000"],
+    "appo": ["--algo", "appo", "--appo.hidden", "32,32", "--appo.train_batch_size", "100",
+             "--train.env_steps", "1000"],
 }
+# The README's main job, its budget cut to one short iteration.
+MAIN_JOB_INI = os.path.join(support.SOURCE_DIR, "experiments", "quick", "ppo-brussels.ini")
 
 
 def eval_rows(path):
@@ -116,6 +129,24 @@ class Checkpoints(unittest.TestCase):
             assert_rows(self, self.rows[algo, "stochastic"], played)
             self.assertNotEqual([m["episode_return"] for m in played],
                                 [r["episode_return"] for r in self.rows[algo, "most-likely"]])
+
+    def test_the_main_jobs_checkpoint_plays_its_eval_episodes(self):
+        path = self.dir.file("main-job.h5")
+        code, out, err = support.run_uavmarl(
+            ["train", "--config", MAIN_JOB_INI, "--train.env_steps", "2000",
+             "--ppo.train_batch_size", "1000", "--episodes", "1", "--quiet", "--out", path],
+            self.dir.path)
+        self.assertEqual(code, 0, out + err)
+        evaluated = self.dir.file("main-job-eval.h5")
+        code, out, err = support.run_uavmarl(
+            ["eval", "--config", MAIN_JOB_INI, "--checkpoint", path, "--seed", str(SEED),
+             "--episodes", "2", "--quiet", "--out", evaluated], self.dir.path)
+        self.assertEqual(code, 0, out + err)
+        config = uavmarl.make_config(MAIN_JOB_INI)
+        policy = uavmarl.Policy.load(path, config)
+        self.assertEqual(policy.name, "ppo")
+        envs = uavmarl.VecEnv(2, config, seed=SEED)
+        assert_rows(self, eval_rows(evaluated), play(policy, envs, 2))
 
     def test_acting_on_observations_is_acting_on_the_environment(self):
         for algo in TRAIN:
