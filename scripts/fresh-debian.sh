@@ -66,19 +66,24 @@ git ls-files -co --exclude-standard -z | tar --null -T - -cf - | tar -xf - -C "$
 mapfile -t commands < <(awk '/^```sh$/{block=1; next} /^```/{block=0} block && !/^#/' README.md | head -2)
 [ ${#commands[@]} -eq 2 ] || { echo "fresh-debian.sh: README.md has no two opening commands" >&2; exit 1; }
 status=0
+step_number=0
 for command in "${commands[@]}"; do
   echo "== $command"
   mapfile -t steps < <(sed 's/ && /\n/g' <<< "$command")
   for step in "${steps[@]}"; do
     step_start=$(date +%s)
+    # The tests' UAVMARL_REQUIRE_* (as in .ci/run): a test that would skip here fails,
+    # with its reason, since skipping is exactly what a new machine must not do.
     if ! chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-         TERM=dumb bash -c "cd /root/uavmarl && $step" > "$root/step.log" 2>&1; then
+         TERM=dumb UAVMARL_REQUIRE_SLURM=1 UAVMARL_REQUIRE_BROWSER=1 UAVMARL_REQUIRE_TOOLS=1 \
+         bash -c "cd /root/uavmarl && $step" > "$root/step.log" 2>&1; then
       tail -40 "$root/step.log"
       elapsed "FAILED $step" "$step_start"
       status=1
       break 2
     fi
     tail -16 "$root/step.log"
+    cp "$root/step.log" "/tmp/fresh-debian-step-$((++step_number)).log"
     elapsed "$step" "$step_start"
   done
 done

@@ -233,14 +233,16 @@ def main():
     parser.add_argument("--uavmarl", required=True, type=pathlib.Path)
     parser.add_argument("--source", required=True, type=pathlib.Path)
     arguments = parser.parse_args()
+    # UAVMARL_REQUIRE_SLURM=1 (CI) turns every reason to skip into a failure.
+    skip = 1 if os.environ.get("UAVMARL_REQUIRE_SLURM") == "1" else EXIT_SKIP
     if os.geteuid() != 0:
         print("SKIP: the Slurm test starts munged, slurmctld and slurmd, which needs root")
-        return EXIT_SKIP
+        return skip
     missing = local_cluster.missing_programs()
     if missing:
         print(f"SKIP: not installed: {' '.join(missing)} (Debian: slurm-wlm munge; "
               "scripts/setup.sh installs them)")
-        return EXIT_SKIP
+        return skip
     uavmarl = str(arguments.uavmarl.resolve())
     source = arguments.source.resolve()
     start = time.monotonic()
@@ -252,10 +254,8 @@ def main():
         # that is the environment, not uavmarl, so the test reports what failed, with the
         # daemon's log lines, and skips, unless UAVMARL_REQUIRE_SLURM=1 asks for a failure.
         print(f"the one-node cluster did not start here: {error}", file=sys.stderr)
-        if os.environ.get("UAVMARL_REQUIRE_SLURM") == "1":
-            return 1
         print("SKIP: no Slurm cluster could start on this machine (see the log lines above)")
-        return EXIT_SKIP
+        return skip
     cluster = cluster_manager
     try:
         log(f"cluster up in {time.monotonic() - start:.1f} s: node {cluster.node}, "

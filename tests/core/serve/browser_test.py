@@ -200,8 +200,8 @@ def replay(binary, work, out_dir):
 
 def main():
     if shutil.which("chromium") is None:
-        print("chromium is not installed: skipped")
-        return SKIP
+        print("chromium is not installed: skipped (scripts/setup.sh installs it)")
+        return 1 if os.environ.get("UAVMARL_REQUIRE_BROWSER") == "1" else SKIP
     # Whether chromium runs here at all, on a page that uses nothing of uavmarl's: a machine
     # where it cannot start (a container without what it needs) is the environment's
     # failure, reported with chromium's own words and skipped unless
