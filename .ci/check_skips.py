@@ -24,8 +24,9 @@ def cpu_flags():
 FLAGS = cpu_flags()
 # (test name pattern, reason, whether this machine gives the reason)
 ALLOWED = [
-    # nn.precision = bf16 runs on AMX (core/nn/cpu_features.h); elsewhere its tests skip.
-    (r"Bf16", "CPU without AMX, which bf16 products need", "amx_bf16" not in FLAGS),
+    # nn.precision = bf16 needs bf16 dot products (core/nn/precision.h); elsewhere its tests skip.
+    (r"Bf16", "CPU without avx512_bf16 or AMX, which bf16 products need",
+     "avx512_bf16" not in FLAGS and "amx_bf16" not in FLAGS),
     (r"^OthersBlock\.", "CPU without AVX2: the scalar others block runs", "avx2" not in FLAGS),
     # Root reads any file whatever its mode; CI runs as root.
     (r"^ApplyIniFile\.UnreadableFile$", "running as root: file permissions are not enforced",

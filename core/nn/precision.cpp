@@ -49,7 +49,12 @@ CpuFeatures detect() {
 }  // namespace
 
 const char* precision_name(Precision precision) {
-  return precision == Precision::kBf16 ? "bf16" : "f32";
+  switch (precision) {
+    case Precision::kBf16: return "bf16";
+    case Precision::kF32Onednn: return "f32_onednn";
+    case Precision::kF32: break;
+  }
+  return "f32";
 }
 
 std::string CpuFeatures::isa() const {
@@ -66,17 +71,21 @@ const CpuFeatures& detected_cpu_features() {
 
 Precision resolve_precision(std::string_view requested, const CpuFeatures& features) {
   if (requested == "f32") return Precision::kF32;
-  if (requested == "auto") return features.amx_usable() ? Precision::kBf16 : Precision::kF32;
+  if (requested == "f32_onednn") return Precision::kF32Onednn;
+  if (requested == "auto") return features.bf16_usable() ? Precision::kBf16 : Precision::kF32;
   if (requested != "bf16") {
-    throw UsageError("nn.precision = " + std::string(requested) + "; allowed: auto, f32, bf16");
+    throw UsageError("nn.precision = " + std::string(requested) +
+                     "; allowed: auto, f32, f32_onednn, bf16");
   }
-  if (features.amx_usable()) return Precision::kBf16;
-  std::string missing;
-  if (!features.amx_tile) missing = "amx_tile";
-  if (!features.amx_bf16) missing += missing.empty() ? "amx_bf16" : " and amx_bf16";
-  if (missing.empty()) missing = "the operating system's permission for AMX tile data";
-  throw UsageError("nn.precision = bf16 needs a bf16 matrix unit (Intel AMX); this CPU lacks " +
-                   missing + " (it has " + features.isa() + "); use nn.precision = auto or f32");
+  if (features.bf16_usable()) return Precision::kBf16;
+  std::string why = "this CPU has neither avx512_bf16 nor a usable AMX unit";
+  if (features.amx_tile && features.amx_bf16) {
+    why = "this CPU has AMX but the operating system did not grant its tile data, and it "
+          "lacks avx512_bf16";
+  }
+  throw UsageError("nn.precision = bf16 needs bf16 dot products (avx512_bf16, as on AMD Zen 4 "
+                   "or Intel Cooper Lake, or Intel AMX); " + why + " (it has " + features.isa() +
+                   "); use nn.precision = auto or f32");
 }
 
 std::string onednn_version() {
@@ -86,11 +95,14 @@ std::string onednn_version() {
 
 void declare_nn_keys(config::Schema& schema) {
   schema.add(config::choice_key(
-      "nn.precision", "f32", {"auto", "f32", "bf16"},
+      "nn.precision", "f32", {"auto", "f32", "f32_onednn", "bf16"},
       "Matrix products of every built-in algorithm's dense and LSTM layers, batches of more "
-      "than 16 columns (acting for one fleet stays fp32): bf16 inputs with fp32 accumulation "
-      "and fp32 weights, or fp32; auto: bf16 where the CPU has AMX (f32 by default, so that "
-      "a configuration gives the same bits on every machine)"));
+      "than 16 columns (acting for one fleet stays on our fp32 kernel): bf16 inputs with fp32 "
+      "accumulation and fp32 weights; fp32 by our kernel (f32: the same bits on every CPU) or "
+      "by oneDNN's (f32_onednn: faster, the same bits at any thread count, but not across "
+      "CPUs); auto: bf16 where the CPU has bf16 dot products (avx512_bf16 or AMX), f32 "
+      "elsewhere. f32 by default, so that a configuration gives the same bits on every "
+      "machine"));
 }
 
 Precision precision_from(const config::Config& config) {

@@ -23,9 +23,14 @@
 
 namespace uavmarl::nn {
 
-enum class Precision { kF32, kBf16 };
+// kF32: fp32 by our own kernel (gemm.h), the same bits on every x86-64 CPU for a build's
+// instruction set. kF32Onednn: fp32 by oneDNN's matmul for training batches (more than 16
+// columns), which runs the paper network's products at 1.4x ours on an AMD EPYC
+// (bench nn), the same bits at any thread count on one machine, but oneDNN picks its
+// kernel and blocking by the CPU, so other CPUs may give other bits. kBf16: mixed precision.
+enum class Precision { kF32, kF32Onednn, kBf16 };
 
-// "f32", "bf16".
+// "f32", "f32_onednn", "bf16".
 const char* precision_name(Precision precision);
 
 struct CpuFeatures {
@@ -36,6 +41,8 @@ struct CpuFeatures {
   bool amx_os = false;    // XCR0 has the tile state and Linux granted its use to this process
 
   bool amx_usable() const { return amx_tile && amx_bf16 && amx_os; }
+  // bf16 dot products: AMX tiles or avx512_bf16's vdpbf16ps (oneDNN's avx512_core_bf16).
+  bool bf16_usable() const { return amx_usable() || avx512_bf16; }
   // What the products can use, best first: "amx_bf16", "avx512_bf16", "avx512f" or "baseline".
   std::string isa() const;
 };
@@ -43,8 +50,9 @@ struct CpuFeatures {
 // This CPU, detected once (the AMX permission request is made on the first call).
 const CpuFeatures& detected_cpu_features();
 
-// REQUESTED is "auto", "f32" or "bf16". auto: bf16 where FEATURES can run it (AMX), f32
-// elsewhere. bf16 on a CPU without AMX throws UsageError naming the missing feature.
+// REQUESTED is "auto", "f32", "f32_onednn" or "bf16". auto: bf16 where FEATURES have bf16
+// dot products (avx512_bf16 or AMX), f32 elsewhere. bf16 on a CPU without them throws
+// UsageError naming what is missing.
 Precision resolve_precision(std::string_view requested, const CpuFeatures& features);
 
 // "2.6.3": the oneDNN that runs the bf16 products (the library loaded, not the header).

@@ -108,7 +108,8 @@ TEST_P(Bf16Training, BeatsRandomClearlyOnTheTinyWorld) {
       << v.learned_success << " vs " << v.random_success;
   auto file = h5::File::open_read_only(dir.file("learned.h5"));
   EXPECT_EQ(h5::read_string_attr(file, "nn_precision"), "bf16");
-  EXPECT_EQ(h5::read_string_attr(file, "cpu_isa"), "amx_bf16");
+  // What ran: amx_bf16 or avx512_bf16, whichever this CPU gave the products.
+  EXPECT_EQ(h5::read_string_attr(file, "cpu_isa"), nn::detected_cpu_features().isa());
   EXPECT_EQ(h5::read_string_attr(file, "onednn_version"), nn::onednn_version());
 }
 

@@ -22,7 +22,7 @@
 
 namespace uavmarl::test {
 
-inline bool cpu_runs_bf16() { return nn::detected_cpu_features().amx_usable(); }
+inline bool cpu_runs_bf16() { return nn::detected_cpu_features().bf16_usable(); }
 
 #define SKIP_WITHOUT_BF16()                                                                   \
   if (!::uavmarl::test::cpu_runs_bf16()) {                                                    \

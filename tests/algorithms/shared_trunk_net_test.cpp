@@ -73,7 +73,7 @@ TEST(SharedTrunkNet, AnActingCopySharesTheWeights) {
 // nn::kFp32MaxBatch columns) a copy from share_parameters() gives the bf16 net's bits, which
 // differ from those of an f32 net with the same weights, and so do the weight gradients.
 TEST(SharedTrunkNet, Bf16ReachesTheNetAndItsCopies) {
-  if (!nn::detected_cpu_features().amx_usable()) {
+  if (!nn::detected_cpu_features().bf16_usable()) {
     GTEST_SKIP() << "this CPU cannot run bf16 (" << nn::detected_cpu_features().isa() << ")";
   }
   constexpr nn::Index kTrainBatch = 64;

@@ -1,4 +1,4 @@
-// nn.precision: resolving it on a CPU with and without AMX (features injected, so these run
+// nn.precision: resolving it on CPUs with and without bf16 dot products (features injected, so these run
 // on every machine), bf16 rounding, and the bf16 products and layers against fp32 (skipped
 // where the CPU cannot run bf16).
 //
@@ -49,30 +49,38 @@ TEST(Precision, F32IsAlwaysF32) {
   }
 }
 
-TEST(Precision, AutoTakesBf16OnlyWithAmx) {
+TEST(Precision, AutoTakesBf16WhereTheCpuHasBf16DotProducts) {
   EXPECT_EQ(resolve_precision("auto", amd_zen3()), Precision::kF32);
-  EXPECT_EQ(resolve_precision("auto", amd_zen4()), Precision::kF32);
+  EXPECT_EQ(resolve_precision("auto", amd_zen4()), Precision::kBf16);
   EXPECT_EQ(resolve_precision("auto", sapphire_rapids()), Precision::kBf16);
+  EXPECT_EQ(resolve_precision("bf16", amd_zen4()), Precision::kBf16);
   EXPECT_EQ(resolve_precision("bf16", sapphire_rapids()), Precision::kBf16);
 }
 
-TEST(Precision, Bf16WithoutAmxIsRefusedNamingTheMissingFeature) {
-  for (const CpuFeatures& f : {amd_zen3(), amd_zen4()}) {
-    try {
-      resolve_precision("bf16", f);
-      ADD_FAILURE() << "bf16 accepted on " << f.isa();
-    } catch (const UsageError& e) {
-      const std::string message = e.what();
-      EXPECT_NE(message.find("amx_tile"), std::string::npos) << message;
-      EXPECT_NE(message.find("amx_bf16"), std::string::npos) << message;
-      EXPECT_NE(message.find("auto"), std::string::npos) << message;
-    }
+TEST(Precision, Bf16WithoutDotProductsIsRefusedNamingWhatIsMissing) {
+  try {
+    resolve_precision("bf16", amd_zen3());
+    ADD_FAILURE() << "bf16 accepted on " << amd_zen3().isa();
+  } catch (const UsageError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("avx512_bf16"), std::string::npos) << message;
+    EXPECT_NE(message.find("AMX"), std::string::npos) << message;
+    EXPECT_NE(message.find("auto"), std::string::npos) << message;
   }
-  // AMX in cpuid but not granted by the OS.
+  // AMX in cpuid but not granted by the OS, and no avx512_bf16 to fall back on.
   CpuFeatures no_permission = sapphire_rapids();
   no_permission.amx_os = false;
+  no_permission.avx512_bf16 = false;
   EXPECT_EQ(resolve_precision("auto", no_permission), Precision::kF32);
-  EXPECT_THROW(resolve_precision("bf16", no_permission), UsageError);
+  try {
+    resolve_precision("bf16", no_permission);
+    ADD_FAILURE() << "bf16 accepted without the OS's permission for AMX";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("did not grant"), std::string::npos) << e.what();
+  }
+  // With avx512_bf16, a refused AMX permission still leaves bf16 dot products.
+  no_permission.avx512_bf16 = true;
+  EXPECT_EQ(resolve_precision("bf16", no_permission), Precision::kBf16);
   EXPECT_THROW(resolve_precision("fp16", sapphire_rapids()), UsageError);
 }
 
@@ -100,7 +108,7 @@ TEST(Bf16Matrix, RoundsToNearestEven) {
 }
 
 #define SKIP_WITHOUT_BF16()                                                                        \
-  if (!detected_cpu_features().amx_usable()) {                                                     \
+  if (!detected_cpu_features().bf16_usable()) {                                                     \
     GTEST_SKIP() << "this CPU cannot run bf16 products (" << detected_cpu_features().isa() << ")"; \
   }
 
