@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/exec/threads.h"
 #include "core/io/atomic_file.h"
+#include "core/nn/hidden_sizes.h"
 #include "core/nn/precision.h"
 #include "core/results/bench_writer.h"
 #include "core/results/run_metadata.h"
@@ -164,6 +165,7 @@ int run_bench(const Args& args) {
     NnBenchOptions options;
     options.repeats = settings.repeats;
     options.minibatch = settings.nn_minibatch;
+    options.hidden = settings.nn_hidden;
     options.threads = all_threads;
     const nn::CpuFeatures& cpu = nn::detected_cpu_features();
     options.precisions = supported_precisions(cpu);
@@ -173,10 +175,12 @@ int run_bench(const Args& args) {
       precisions += nn::precision_name(p);
     }
     std::printf(
-        "bench nn: PPO's SGD on 48 -> 512-256-128 actor and critic, minibatch %d, 1 and %d "
-        "threads, median of %d runs (ratio: SGD over the matrix products alone)\n"
+        "bench nn: PPO's SGD on 48 -> %s actor and critic, minibatch %d, 1 and %d threads, "
+        "median of %d runs (ratio: share of the best product of its precision measured here, "
+        "ours or oneDNN's)\n"
         "  precisions: %s (nn.precision resolves to %s; cpu_isa %s, oneDNN %s)\n",
-        options.minibatch, all_threads, options.repeats, precisions.c_str(),
+        format_hidden_sizes(options.hidden).c_str(), options.minibatch, all_threads,
+        options.repeats, precisions.c_str(),
         nn::precision_name(nn::precision_from(parsed.config)), cpu.isa().c_str(),
         nn::onednn_version().c_str());
     rows = bench_nn(options);

@@ -2,7 +2,7 @@
 
 #include "core/config/field_binding.h"
 
-#include "algorithms/common/hidden_sizes.h"
+#include "core/nn/hidden_sizes.h"
 
 namespace uavmarl {
 

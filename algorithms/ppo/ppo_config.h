@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "algorithms/common/hidden_sizes.h"
+#include "core/nn/hidden_sizes.h"
 #include "core/config/config.h"
 #include "core/config/schema.h"
 #include "core/train/train_keys.h"

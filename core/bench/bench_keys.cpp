@@ -1,6 +1,7 @@
 #include "core/bench/bench_keys.h"
 
 #include "core/config/field_binding.h"
+#include "core/nn/hidden_sizes.h"
 
 namespace uavmarl {
 namespace {
@@ -33,6 +34,11 @@ const config::FieldBindings<BenchSettings>& bench_bindings() {
                          "PPO default, 512 ppo's own")
                .at_least(1),
            &BenchSettings::nn_minibatch);
+    b.bind(string_field("nn_hidden",
+                        "Hidden layer sizes of the actor and critic (bench nn), as the "
+                        "algorithms' hidden keys: the paper's network by default; the network "
+                        "at hand to see which precision pays for it"),
+           &BenchSettings::nn_hidden, HiddenSizesCodec{});
     b.bind(string_field("algorithms",
                         "Comma-separated algorithms to measure (bench train); empty: every "
                         "registered one"),

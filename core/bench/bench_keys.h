@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/config/config.h"
 #include "core/config/schema.h"
@@ -19,6 +20,7 @@ struct BenchSettings {
   std::string algorithms;  // comma-separated; empty: all
   int64_t osm_nodes = 1'000'000;
   int nn_minibatch = 128;  // RLlib's; the ppo algorithm defaults to 512 (algorithms/README.md)
+  std::vector<int> nn_hidden = {512, 256, 128};  // the paper's network
   int serve_connections = 16;
   int serve_requests = 20000;
   double serve_seconds = 5.0;

@@ -1,5 +1,6 @@
 #include "core/bench/nn_bench.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -37,6 +38,35 @@ double rate(double seconds, Fn&& fn) {
   return calls / elapsed;
 }
 
+// Who multiplies: our fp32 kernel (nn/gemm.h, what the layers run in fp32), oneDNN's fp32
+// matmul (the library to measure ours against), or oneDNN's bf16 matmul (what the layers
+// run in bf16, on operands already converted: the best bf16 product this build has).
+enum class Kernel { kOursF32, kOnednnF32, kBf16 };
+
+Kernel kernel_of(Precision p) {
+  switch (p) {
+    case Precision::kBf16: return Kernel::kBf16;
+    case Precision::kF32Onednn: return Kernel::kOnednnF32;
+    case Precision::kF32: break;
+  }
+  return Kernel::kOursF32;
+}
+
+// C += op(A) op(B) by KERNEL, which reads the fp32 operands or their bf16 copies.
+struct KernelProduct {
+  Kernel kernel;
+  template <class Bf16A, class Bf16B>
+  void operator()(const nn::Matrix<float>& a, const Bf16A& a16, nn::Op op_a,
+                  const nn::Matrix<float>& b, const Bf16B& b16, nn::Op op_b,
+                  nn::Matrix<float>& c) const {
+    switch (kernel) {
+      case Kernel::kOursF32: nn::add_product<float>(a, op_a, b, op_b, c); break;
+      case Kernel::kOnednnF32: nn::add_product_onednn_f32(a, op_a, b, op_b, c); break;
+      case Kernel::kBf16: nn::add_product_bf16(a16, op_a, b16, op_b, c); break;
+    }
+  }
+};
+
 // The matrix products of one SGD step of one MLP: per layer, forward W X, backward
 // dW = G X^T and (but for the first layer) dX = W^T G. The grads are overwritten by the
 // forward product: only the timing matters here. In bf16 the operands are converted
@@ -44,10 +74,10 @@ double rate(double seconds, Fn&& fn) {
 struct ProductShapes {
   std::vector<nn::Matrix<float>> weights, inputs, grads, weight_grads, input_grads;
   std::vector<nn::Bf16Matrix> weights16, inputs16, grads16;
-  Precision precision;
+  Kernel kernel;
   ProductShapes(int inputs_size, const std::vector<int>& hidden, int outputs, int batch, Rng& rng,
-                Precision p)
-      : precision(p) {
+                Kernel k)
+      : kernel(k) {
     std::vector<int> sizes = {inputs_size};
     sizes.insert(sizes.end(), hidden.begin(), hidden.end());
     sizes.push_back(outputs);
@@ -66,28 +96,28 @@ struct ProductShapes {
     }
   }
   // Through the layers' own product kernels (nn/gemm.h), so the ratio isolates everything
-  // else a training step does.
+  // else a training step does; or through oneDNN's fp32 products, the library's ceiling.
   void run() {
     using nn::Op;
+    const KernelProduct product{kernel};
     for (size_t l = 0; l < weights.size(); ++l) {
       grads[l].setZero();
       weight_grads[l].setZero();
       if (l > 0) input_grads[l].setZero();
-      if (precision == Precision::kBf16) {
-        nn::add_product_bf16(weights16[l], Op::kPlain, inputs16[l], Op::kPlain, grads[l]);
-        nn::add_product_bf16(grads16[l], Op::kPlain, inputs16[l], Op::kTransposed, weight_grads[l]);
-        if (l > 0) {
-          nn::add_product_bf16(weights16[l], Op::kTransposed, grads16[l], Op::kPlain,
-                               input_grads[l]);
-        }
-        continue;
-      }
-      nn::add_product<float>(weights[l], Op::kPlain, inputs[l], Op::kPlain, grads[l]);
-      nn::add_product<float>(grads[l], Op::kPlain, inputs[l], Op::kTransposed, weight_grads[l]);
+      product(weights[l], weights16[l], Op::kPlain, inputs[l], inputs16[l], Op::kPlain, grads[l]);
+      product(grads[l], grads16[l], Op::kPlain, inputs[l], inputs16[l], Op::kTransposed,
+              weight_grads[l]);
       if (l > 0) {
-        nn::add_product<float>(weights[l], Op::kTransposed, grads[l], Op::kPlain, input_grads[l]);
+        product(weights[l], weights16[l], Op::kTransposed, grads[l], grads16[l], Op::kPlain,
+                input_grads[l]);
       }
     }
+  }
+  // The forward product of the first layer alone (the 512 -> 256 layer of layer_product).
+  void run_first_forward() {
+    grads[0].setZero();
+    KernelProduct{kernel}(weights[0], weights16[0], nn::Op::kPlain, inputs[0], inputs16[0],
+                          nn::Op::kPlain, grads[0]);
   }
 };
 
@@ -125,26 +155,52 @@ struct Learner {
   }
 };
 
+// The products of one SGD step of actor and critic, and the 512 -> 256 layer's forward
+// product alone, by one kernel, with their rates per repeat.
+struct KernelBench {
+  ProductShapes actor, critic, layer;
+  std::vector<double> ceiling, gflops;  // samples/s of the SGD step's products; GFLOP/s
+  KernelBench(const NnBenchOptions& o, Kernel kernel, Rng& rng)
+      : actor(o.observation_size, o.hidden, kActionCount, o.minibatch, rng, kernel),
+        critic(o.observation_size, o.hidden, 1, o.minibatch, rng, kernel),
+        layer(512, {}, 256, o.minibatch, rng, kernel) {}
+  void measure(const NnBenchOptions& o) {
+    const double s = o.seconds_per_repeat;
+    ceiling.push_back(rate(s,
+                           [&] {
+                             actor.run();
+                             critic.run();
+                           }) *
+                      o.minibatch);
+    // 2 x 256 x 512 x batch flops.
+    gflops.push_back(rate(s / 2, [&] { layer.run_first_forward(); }) * 2.0 * 256 * 512 *
+                     o.minibatch * 1e-9);
+  }
+};
+
 // Every figure of one precision, measured once per repeat.
 struct PrecisionBench {
   Precision precision;
   std::string suffix;
   Learner learner;
   std::vector<std::unique_ptr<Learner>> replicas;  // one per thread
-  ProductShapes actor_products, critic_products, layer_product;
+  KernelBench ours;
+  // f32: oneDNN's fp32 matmul on the same shapes, the library product ours must match.
+  // f32_onednn and bf16: none, since their products are oneDNN's already.
+  std::unique_ptr<KernelBench> library;
   nn::Mlp<float> acting;
   nn::Matrix<float> acting_obs;
   nn::Categorical<float> distribution;
   std::vector<int> actions;
-  std::vector<double> sgd, sgd_all, ceiling, gflops, acting_us, adam_us;
+  std::vector<double> sgd, sgd_all, acting_us, adam_us;
 
   PrecisionBench(const NnBenchOptions& o, Precision p, Rng& rng)
       : precision(p),
         suffix(std::string("_") + nn::precision_name(p)),
         learner(o, p, 2024),
-        actor_products(o.observation_size, o.hidden, kActionCount, o.minibatch, rng, p),
-        critic_products(o.observation_size, o.hidden, 1, o.minibatch, rng, p),
-        layer_product(512, {}, 256, o.minibatch, rng, p),
+        ours(o, kernel_of(p), rng),
+        library(p == Precision::kF32 ? std::make_unique<KernelBench>(o, Kernel::kOnednnF32, rng)
+                                     : nullptr),
         acting(learner.actor.share_parameters()),
         acting_obs(o.observation_size, o.acting_batch),
         actions(o.acting_batch) {
@@ -166,25 +222,8 @@ struct PrecisionBench {
         });
       }) * o.minibatch * n);
     }
-    ceiling.push_back(rate(s,
-                           [&] {
-                             actor_products.run();
-                             critic_products.run();
-                           }) *
-                      o.minibatch);
-    // The forward product of the 512 -> 256 layer alone: 2 x 256 x 512 x batch flops.
-    auto& l = layer_product;
-    auto layer = [&] {
-      l.grads[0].setZero();
-      if (precision == Precision::kBf16) {
-        nn::add_product_bf16(l.weights16[0], nn::Op::kPlain, l.inputs16[0], nn::Op::kPlain,
-                             l.grads[0]);
-      } else {
-        nn::add_product<float>(l.weights[0], nn::Op::kPlain, l.inputs[0], nn::Op::kPlain,
-                               l.grads[0]);
-      }
-    };
-    gflops.push_back(rate(s / 2, layer) * 2.0 * 256 * 512 * o.minibatch * 1e-9);
+    ours.measure(o);
+    if (library) library->measure(o);
     // The optimizer's step alone, over the actor's and critic's fp32 parameters, gradients
     // and moments (the same work in both precisions): memory traffic, not arithmetic.
     adam_us.push_back(1e6 / rate(s / 2, [&] { learner.adam.step(1e-5); }));
@@ -194,24 +233,44 @@ struct PrecisionBench {
                         }));
   }
 
+  // Every ratio of the products and of SGD is a share of the best product measured in this
+  // precision: the faster of ours and the library's, median against median.
   void rows(const NnBenchOptions& o, std::vector<BenchRow>& out) const {
+    BenchRow ceiling_row{"nn", "matmul_ceiling" + suffix, 8, 1, 0, 0, 0, 0, "samples/s", 0};
+    fill_statistics(ceiling_row, ours.ceiling);
+    BenchRow gflops_row{"nn", "matmul_512x256" + suffix, 8, 1, 0, 0, 0, 0, "GFLOP/s", 0};
+    fill_statistics(gflops_row, ours.gflops);
+    BenchRow library_ceiling{"nn", "matmul_ceiling_onednn" + suffix, 8, 1, 0, 0, 0, 0,
+                             "samples/s", 0};
+    BenchRow library_gflops{"nn", "matmul_512x256_onednn" + suffix, 8, 1, 0, 0, 0, 0, "GFLOP/s", 0};
+    double best_ceiling = ceiling_row.median, best_gflops = gflops_row.median;
+    if (library) {
+      fill_statistics(library_ceiling, library->ceiling);
+      fill_statistics(library_gflops, library->gflops);
+      best_ceiling = std::max(best_ceiling, library_ceiling.median);
+      best_gflops = std::max(best_gflops, library_gflops.median);
+    }
     BenchRow sgd_row{"nn", "ppo_sgd" + suffix, 8, 1, 0, 0, 0, 0, "samples/s", 0};
     fill_statistics(sgd_row, sgd);
-    BenchRow ceiling_row{"nn", "matmul_ceiling" + suffix, 8, 1, 0, 0, 0, 0, "samples/s", 1.0};
-    fill_statistics(ceiling_row, ceiling);
-    sgd_row.ratio = sgd_row.median / ceiling_row.median;
+    sgd_row.ratio = sgd_row.median / best_ceiling;
     out.push_back(sgd_row);
     if (!sgd_all.empty()) {
-      // Ratio: to the one-thread ceiling times the threads.
+      // Ratio: to the one-thread best ceiling times the threads.
       BenchRow all{"nn", "ppo_sgd" + suffix, 8, o.threads, 0, 0, 0, 0, "samples/s", 0};
       fill_statistics(all, sgd_all);
-      all.ratio = all.median / (ceiling_row.median * o.threads);
+      all.ratio = all.median / (best_ceiling * o.threads);
       out.push_back(all);
     }
+    ceiling_row.ratio = ceiling_row.median / best_ceiling;
     out.push_back(ceiling_row);
-    BenchRow gflops_row{"nn", "matmul_512x256" + suffix, 8, 1, 0, 0, 0, 0, "GFLOP/s", 0};
-    fill_statistics(gflops_row, gflops);
+    gflops_row.ratio = gflops_row.median / best_gflops;
     out.push_back(gflops_row);
+    if (library) {
+      library_ceiling.ratio = library_ceiling.median / best_ceiling;
+      out.push_back(library_ceiling);
+      library_gflops.ratio = library_gflops.median / best_gflops;
+      out.push_back(library_gflops);
+    }
     // Ratio: the share of one SGD step (its median) that the Adam step takes.
     BenchRow adam_row{"nn", "adam_step" + suffix, 8, 1, 0, 0, 0, 0, "us", 0};
     fill_statistics(adam_row, adam_us);
@@ -226,8 +285,8 @@ struct PrecisionBench {
 }  // namespace
 
 std::vector<Precision> supported_precisions(const nn::CpuFeatures& features) {
-  std::vector<Precision> precisions = {Precision::kF32};
-  if (features.amx_usable()) precisions.push_back(Precision::kBf16);
+  std::vector<Precision> precisions = {Precision::kF32, Precision::kF32Onednn};
+  if (features.bf16_usable()) precisions.push_back(Precision::kBf16);
   return precisions;
 }
 
@@ -243,21 +302,27 @@ std::vector<BenchRow> bench_nn(const NnBenchOptions& o) {
   }
   std::vector<BenchRow> rows;
   for (const auto& bench : benches) bench->rows(o, rows);
-  if (benches.size() > 1) {
-    // Per repeat, bf16 over f32 (their figures measured side by side), then the median.
+  // Per repeat, each other precision's one-thread SGD over f32's (measured side by side),
+  // then the median; for bf16 also the bound its fp32 optimizer state leaves.
+  const PrecisionBench* f32 = nullptr;
+  for (const auto& bench : benches) {
+    if (bench->precision == Precision::kF32) f32 = bench.get();
+  }
+  for (const auto& bench : benches) {
+    if (f32 == nullptr || bench.get() == f32) continue;
     std::vector<double> ratios;
-    for (int r = 0; r < o.repeats; ++r) ratios.push_back(benches[1]->sgd[r] / benches[0]->sgd[r]);
-    BenchRow ratio{"nn", "ppo_sgd_bf16_over_f32", 8, 1, 0, 0, 0, 0, "x", 0};
+    for (int r = 0; r < o.repeats; ++r) ratios.push_back(bench->sgd[r] / f32->sgd[r]);
+    BenchRow ratio{"nn", "ppo_sgd" + bench->suffix + "_over_f32", 8, 1, 0, 0, 0, 0, "x", 0};
     fill_statistics(ratio, ratios);
     ratio.ratio = ratio.median;
     rows.push_back(ratio);
+    if (bench->precision != Precision::kBf16) continue;
     // What bf16 SGD could reach over f32 if nothing but its matrix products and the Adam
     // step over fp32 state (which the mixed-precision rule keeps) took time.
     std::vector<double> bounds;
     for (int r = 0; r < o.repeats; ++r) {
-      const PrecisionBench& bf16 = *benches[1];
-      const double floor_s = o.minibatch / bf16.ceiling[r] + bf16.adam_us[r] * 1e-6;
-      bounds.push_back((o.minibatch / floor_s) / benches[0]->sgd[r]);
+      const double floor_s = o.minibatch / bench->ours.ceiling[r] + bench->adam_us[r] * 1e-6;
+      bounds.push_back((o.minibatch / floor_s) / f32->sgd[r]);
     }
     BenchRow bound{"nn", "ppo_sgd_bf16_bound_over_f32", 8, 1, 0, 0, 0, 0, "x", 0};
     fill_statistics(bound, bounds);

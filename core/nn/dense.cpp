@@ -67,6 +67,7 @@ ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input, const Bf16Ma
   input_stride_ = input.outerStride();
   MatrixMap<S> y = output_.view();
   bf16_pass_ = bf16_batch(precision_, input.cols());
+  f32_products_ = f32_kernel(precision_, input.cols());
   if constexpr (std::is_same_v<S, float>) {
     if (bf16_pass_) {
       if (input_bf16 != nullptr) {
@@ -92,7 +93,7 @@ ConstMatrixMap<S> Dense<S>::forward(const ConstMatrixRef<S>& input, const Bf16Ma
     }
   }
   y.colwise() = bias_->value.col(0);  // the product accumulates onto the bias
-  add_product<S>(weight_->value, Op::kPlain, input, Op::kPlain, y);
+  add_product<S>(weight_->value, Op::kPlain, input, Op::kPlain, y, f32_products_);
   activate<S>(activation_, y);
   return output();
 }
@@ -136,12 +137,12 @@ void Dense<S>::accumulate_grads(const ConstMatrixRef<S>& grad_z) {
       return;
     }
   }
-  add_product<S>(grad_z, Op::kPlain, input(), Op::kTransposed, weight_->grad);
+  add_product<S>(grad_z, Op::kPlain, input(), Op::kTransposed, weight_->grad, f32_products_);
   bias_->grad.noalias() += grad_z.rowwise().sum();
   if (!needs_input_grad_) return;
   MatrixMap<S> grad_x = input_grad_.view();
   grad_x.setZero();
-  add_product<S>(weight_->value, Op::kTransposed, grad_z, Op::kPlain, grad_x);
+  add_product<S>(weight_->value, Op::kTransposed, grad_z, Op::kPlain, grad_x, f32_products_);
 }
 
 template <class S>

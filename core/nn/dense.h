@@ -98,6 +98,7 @@ class Dense {
   bool needs_input_grad_;
   Precision precision_;
   bool bf16_pass_ = false;  // the last forward() ran in bf16: backward() does too
+  Precision f32_products_ = Precision::kF32;  // its fp32 kernel otherwise (gemm.h f32_kernel)
   bool bf16_output_ = false;
   Bf16Matrix weight_bf16_, input_bf16_, grad_bf16_, output_bf16_, padded_input_bf16_;
   const Bf16Matrix* input16_ = nullptr;  // what the bf16 pass multiplied: input_bf16_ or given

@@ -223,6 +223,10 @@ void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b
       add_product_bf16(a16, op_a, b16, op_b, c);
       return;
     }
+    if (precision == Precision::kF32Onednn) {
+      add_product_onednn_f32(a, op_a, b, op_b, c);
+      return;
+    }
   }
   add_product<S>(a, op_a, b, op_b, c);
 }

@@ -44,6 +44,7 @@ void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b
 
 // The same in PRECISION; double products are always double. bf16 rounds both operands on
 // every call: layers that reuse an operand convert it once (Bf16Matrix) instead.
+// kF32Onednn runs oneDNN's fp32 matmul whatever the shape (layers choose by f32_kernel).
 template <class S>
 void add_product(const ConstMatrixRef<S>& a, Op op_a, const ConstMatrixRef<S>& b, Op op_b,
                  MatrixRef<S> c, Precision precision);
@@ -103,11 +104,24 @@ constexpr bool bf16_batch(Precision precision, Index columns) {
   return precision == Precision::kBf16 && columns > kFp32MaxBatch;
 }
 
-// C += op(A) op(B) with bf16 operands and fp32 accumulation, on a CPU with AMX
-// (precision.h: resolve_precision() refuses bf16 elsewhere).
+// The fp32 kernel of a layer of PRECISION for a batch of COLUMNS columns: oneDNN's for a
+// training batch of an f32_onednn layer, ours otherwise (acting batches, where our small-batch
+// path has no set-up to amortise, and every other precision).
+constexpr Precision f32_kernel(Precision precision, Index columns) {
+  return precision == Precision::kF32Onednn && columns > kFp32MaxBatch ? Precision::kF32Onednn
+                                                                       : Precision::kF32;
+}
+
+// C += op(A) op(B) with bf16 operands and fp32 accumulation, on a CPU with AMX or
+// avx512_bf16 (precision.h: resolve_precision() refuses bf16 elsewhere).
 void add_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c);
 // C = op(A) op(B), the same product written over C (whose old values are not read, nor
 // need to be set): a layer adds its bias in the pass over the output that follows.
 void set_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c);
+
+// C += op(A) op(B) in fp32 by oneDNN's matmul, single-threaded like the bf16 products: the
+// library product that bench nn measures add_product<float> against.
+void add_product_onednn_f32(const ConstMatrixRef<float>& a, Op op_a,
+                            const ConstMatrixRef<float>& b, Op op_b, MatrixRef<float> c);
 
 }  // namespace uavmarl::nn

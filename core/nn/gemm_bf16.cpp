@@ -1,4 +1,6 @@
-// The bf16 products of gemm.h on oneDNN's matmul (brgemm kernels on AMX tiles).
+// The products of gemm.h that run on oneDNN's matmul: bf16 (brgemm kernels on AMX tiles,
+// or avx512_core_bf16's dot products), and oneDNN's own fp32 products, which bench nn
+// measures ours against.
 //
 // oneDNN computes dst(M x N) = src(M x K) weights(K x N), row-major by default. Our C is
 // column-major, so C += op(A) op(B) is computed as its transpose, C^T += op(B)^T op(A)^T:
@@ -57,8 +59,14 @@ struct Product {
   dnnl_exec_arg_t args[4];
 };
 
-// m, n, k, ta, tb, ldc, accumulate
-using ShapeKey = std::tuple<Index, Index, Index, bool, bool, Index, bool>;
+// The operands' type (bf16, or f32 for oneDNN's fp32 products) and leading dimensions.
+struct Operands {
+  memory::data_type type;
+  Index lda, ldb;
+};
+
+// m, n, k, ta, tb, ldc, accumulate, operand type, lda, ldb
+using ShapeKey = std::tuple<Index, Index, Index, bool, bool, Index, bool, int, Index, Index>;
 
 // Everything oneDNN needs on one thread. oneDNN 2.6 as Debian builds it threads with
 // OpenMP: limiting this thread's OpenMP team to itself, before the first primitive is
@@ -73,27 +81,31 @@ class ThreadContext {
     return cpu;
   }
 
-  Product& product(Index m, Index n, Index k, bool ta, bool tb, Index ldc, bool accumulate) {
-    const ShapeKey key{m, n, k, ta, tb, ldc, accumulate};
+  Product& product(Index m, Index n, Index k, bool ta, bool tb, Index ldc, bool accumulate,
+                   const Operands& operands) {
+    const ShapeKey key{m,          n, k, ta, tb, ldc, accumulate, static_cast<int>(operands.type),
+                       operands.lda, operands.ldb};
     auto found = products_.find(key);
     if (found != products_.end()) return *found->second;
-    return *products_.emplace(key, create(m, n, k, ta, tb, ldc, accumulate)).first->second;
+    return *products_.emplace(key, create(m, n, k, ta, tb, ldc, accumulate, operands))
+                .first->second;
   }
 
   dnnl::stream& stream() { return stream_; }
 
  private:
   std::unique_ptr<Product> create(Index m, Index n, Index k, bool ta, bool tb, Index ldc,
-                                  bool accumulate) {
+                                  bool accumulate, const Operands& operands) {
     using dt = memory::data_type;
-    // src = op(B)^T, n x k: B stored k x n (plain) is row-major n x k; B stored n x k
-    // (transposed) is its column-major form.
-    const memory::desc src(memory::dims{n, k}, dt::bf16,
-                           tb ? memory::dims{1, n} : memory::dims{k, 1});
-    // weights = op(A)^T, k x m: A stored m x k (plain) is row-major k x m; A stored k x m
-    // (transposed) is its column-major form.
-    const memory::desc weights(memory::dims{k, m}, dt::bf16,
-                               ta ? memory::dims{1, k} : memory::dims{m, 1});
+    const Index lda = operands.lda, ldb = operands.ldb;
+    // src = op(B)^T, n x k: B stored k x n (plain) is row-major n x k with row stride ldb;
+    // B stored n x k (transposed) is its column-major form.
+    const memory::desc src(memory::dims{n, k}, operands.type,
+                           tb ? memory::dims{1, ldb} : memory::dims{ldb, 1});
+    // weights = op(A)^T, k x m: A stored m x k (plain) is row-major k x m with row stride
+    // lda; A stored k x m (transposed) is its column-major form.
+    const memory::desc weights(memory::dims{k, m}, operands.type,
+                               ta ? memory::dims{1, lda} : memory::dims{lda, 1});
     const memory::desc dst(memory::dims{n, m}, dt::f32, memory::dims{ldc, 1});
     dnnl::primitive_attr attr;
     if (accumulate) {
@@ -192,18 +204,16 @@ Matrix<float> Bf16Matrix::to_float() const {
 
 namespace {
 
-void product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c,
-                  bool accumulate) {
-  const bool ta = op_a == Op::kTransposed;
-  const bool tb = op_b == Op::kTransposed;
-  const auto [m, n, k] =
-      product_shape(a.rows, a.cols, op_a, b.rows, b.cols, op_b, c.rows(), c.cols(), "bf16 product");
+// C (+)= op(A) op(B) on oneDNN, A and B of OPERANDS' type at A_DATA and B_DATA.
+void product_onednn(const void* a_data, const void* b_data, Index m, Index n, Index k, Op op_a,
+                    Op op_b, MatrixRef<float> c, bool accumulate, const Operands& operands) {
   if (k == 0 && !accumulate) c.setZero();
   if (m == 0 || n == 0 || k == 0) return;
   ThreadContext& context = thread_context();
-  Product& p = context.product(m, n, k, ta, tb, c.outerStride(), accumulate);
-  p.src.set_data_handle(const_cast<std::uint16_t*>(b.data));
-  p.weights.set_data_handle(const_cast<std::uint16_t*>(a.data));
+  Product& p = context.product(m, n, k, op_a == Op::kTransposed, op_b == Op::kTransposed,
+                               c.outerStride(), accumulate, operands);
+  p.src.set_data_handle(const_cast<void*>(b_data));
+  p.weights.set_data_handle(const_cast<void*>(a_data));
   p.dst.set_data_handle(c.data());
   const dnnl_status_t status =
       dnnl_primitive_execute(p.primitive.get(), context.stream().get(), 4, p.args);
@@ -212,7 +222,23 @@ void product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, Matrix
   }
 }
 
+void product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c,
+                  bool accumulate) {
+  const auto [m, n, k] =
+      product_shape(a.rows, a.cols, op_a, b.rows, b.cols, op_b, c.rows(), c.cols(), "bf16 product");
+  product_onednn(a.data, b.data, m, n, k, op_a, op_b, c, accumulate,
+                 {memory::data_type::bf16, a.rows, b.rows});
+}
+
 }  // namespace
+
+void add_product_onednn_f32(const ConstMatrixRef<float>& a, Op op_a,
+                            const ConstMatrixRef<float>& b, Op op_b, MatrixRef<float> c) {
+  const auto [m, n, k] = product_shape(a.rows(), a.cols(), op_a, b.rows(), b.cols(), op_b,
+                                       c.rows(), c.cols(), "oneDNN f32 product");
+  product_onednn(a.data(), b.data(), m, n, k, op_a, op_b, c, true,
+                 {memory::data_type::f32, a.outerStride(), b.outerStride()});
+}
 
 void add_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, MatrixRef<float> c) {
   product_bf16(a, op_a, b, op_b, c, true);

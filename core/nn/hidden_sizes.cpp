@@ -1,4 +1,4 @@
-#include "algorithms/common/hidden_sizes.h"
+#include "core/nn/hidden_sizes.h"
 
 #include <sstream>
 

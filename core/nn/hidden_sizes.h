@@ -1,5 +1,5 @@
-// The `<algo>.hidden` keys: a comma-separated list of hidden layer sizes (RLlib's
-// `fcnet_hiddens`), e.g. "512,256,128".
+// The `<algo>.hidden` keys and bench.nn_hidden: a comma-separated list of hidden layer
+// sizes (RLlib's `fcnet_hiddens`), e.g. "512,256,128".
 #pragma once
 
 #include <string>

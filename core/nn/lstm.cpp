@@ -132,6 +132,7 @@ ConstMatrixMap<S> Lstm<S>::forward(const ConstMatrixRef<S>& input, const ConstMa
 template <class S>
 void Lstm<S>::add_input_product(const ConstMatrixRef<S>& input, MatrixMap<S> gates) {
   bf16_pass_ = bf16_batch(precision_, input.cols());
+  f32_products_ = f32_kernel(precision_, input.cols());
   if constexpr (std::is_same_v<S, float>) {
     if (bf16_pass_) {
       w_ih_bf16_.assign(w_ih_->value);  // kept, with the input, for backward's products
@@ -140,7 +141,7 @@ void Lstm<S>::add_input_product(const ConstMatrixRef<S>& input, MatrixMap<S> gat
       return;
     }
   }
-  add_product<S>(w_ih_->value, Op::kPlain, input, Op::kPlain, gates);
+  add_product<S>(w_ih_->value, Op::kPlain, input, Op::kPlain, gates, f32_products_);
 }
 
 // OUT += op(W_hh) X for one step's B columns (forward: GATES += W_hh h_prev; backward:
@@ -154,7 +155,7 @@ void Lstm<S>::add_recurrent(Op op_w, const MatrixMap<S>& x, MatrixMap<S> out) {
       return;
     }
   }
-  add_product<S>(w_hh_->value, op_w, x, Op::kPlain, out);
+  add_product<S>(w_hh_->value, op_w, x, Op::kPlain, out, f32_kernel(precision_, x.cols()));
 }
 
 template <class S>
@@ -213,12 +214,13 @@ void Lstm<S>::accumulate_chunk_grads(const MatrixMap<S>& grad_gates) {
       return;
     }
   }
-  add_product<S>(grad_gates, Op::kPlain, input(), Op::kTransposed, w_ih_->grad);
-  add_product<S>(grad_gates, Op::kPlain, prev_h_.view(), Op::kTransposed, w_hh_->grad);
+  add_product<S>(grad_gates, Op::kPlain, input(), Op::kTransposed, w_ih_->grad, f32_products_);
+  add_product<S>(grad_gates, Op::kPlain, prev_h_.view(), Op::kTransposed, w_hh_->grad,
+                 f32_products_);
   if (!needs_input_grad_) return;
   MatrixMap<S> grad_x = input_grad_.view();
   grad_x.setZero();
-  add_product<S>(w_ih_->value, Op::kTransposed, grad_gates, Op::kPlain, grad_x);
+  add_product<S>(w_ih_->value, Op::kTransposed, grad_gates, Op::kPlain, grad_x, f32_products_);
 }
 
 // From dL/dh_t and dL/dc_t carried back from step t + 1 (plus this step's output
@@ -281,7 +283,8 @@ void Lstm<S>::step(const ConstMatrixRef<S>& input, const ConstMatrixRef<S>& h,
   MatrixMap<S> gates = step_gates_.view();
   gates.colwise() = b_->value.col(0);
   // Each call rounds W_ih and W_hh anew in bf16, as a Dense forward rounds its W.
-  const Precision products = bf16_batch(precision_, agents) ? precision_ : Precision::kF32;
+  const Precision products =
+      bf16_batch(precision_, agents) ? precision_ : f32_kernel(precision_, agents);
   add_product<S>(w_ih_->value, Op::kPlain, input, Op::kPlain, gates, products);
   add_product<S>(w_hh_->value, Op::kPlain, h, Op::kPlain, gates, products);
   activate_gates<S>(gates, hidden);
