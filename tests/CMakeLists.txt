@@ -59,8 +59,12 @@ add_test(NAME setup_packages_names_a_missing_package
                  --without ocl-icd-opencl-dev)
 set_tests_properties(setup_packages_names_a_missing_package PROPERTIES
   PASS_REGULAR_EXPRESSION "missing: [^\n]*libOpenCL[^\n]*from ocl-icd-opencl-dev")
-set_tests_properties(setup_packages setup_packages_names_a_missing_package PROPERTIES
-  TIMEOUT 300 LABELS setup)
+# scripts/build.sh configures again after a configure that failed half-way.
+add_test(NAME setup_build_script_reconfigures
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/setup/build_script_test.py
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(setup_packages setup_packages_names_a_missing_package
+                     setup_build_script_reconfigures PROPERTIES TIMEOUT 300 LABELS setup)
 
 # Plug-ins the loader tests load: one good, three broken in different ways.
 foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)
