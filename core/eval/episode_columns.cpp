@@ -34,7 +34,8 @@ const std::array kFixedColumns = {
     MetricColumn{"terminated", MetricKind::kFlag, [](M m, int) { return double(m.terminated); }},
     MetricColumn{"truncated", MetricKind::kFlag, [](M m, int) { return double(m.truncated); }},
     MetricColumn{"steps", MetricKind::kCount, [](M m, int) { return double(m.steps); }},
-    MetricColumn{"mission_time_s", MetricKind::kReal, [](M m, int) { return m.mission_time_s; }},
+    MetricColumn{"mission_time_s", MetricKind::kReal, [](M m, int) { return m.mission_time_s; },
+                 MetricRange::kNonNegative},
     MetricColumn{"tasks_created", MetricKind::kCount,
                  [](M m, int) { return double(m.tasks_created); }},
     MetricColumn{"tasks_dropped", MetricKind::kCount,
@@ -58,20 +59,26 @@ const std::array kFixedColumns = {
                  [](M m, int) { return double(m.created_by_urgency[kUrgent]); }},
     MetricColumn{"created_standard", MetricKind::kCount,
                  [](M m, int) { return double(m.created_by_urgency[kStandard]); }},
-    MetricColumn{"on_time_rate", MetricKind::kReal, [](M m, int) { return m.on_time_rate(); }},
+    MetricColumn{"on_time_rate", MetricKind::kReal, [](M m, int) { return m.on_time_rate(); },
+                 MetricRange::kUnitInterval},
     MetricColumn{"on_time_rate_critical", MetricKind::kReal,
-                 [](M m, int) { return m.on_time_rate(Urgency::kCritical); }},
+                 [](M m, int) { return m.on_time_rate(Urgency::kCritical); },
+                 MetricRange::kUnitInterval},
     MetricColumn{"on_time_rate_urgent", MetricKind::kReal,
-                 [](M m, int) { return m.on_time_rate(Urgency::kUrgent); }},
+                 [](M m, int) { return m.on_time_rate(Urgency::kUrgent); },
+                 MetricRange::kUnitInterval},
     MetricColumn{"on_time_rate_standard", MetricKind::kReal,
-                 [](M m, int) { return m.on_time_rate(Urgency::kStandard); }},
+                 [](M m, int) { return m.on_time_rate(Urgency::kStandard); },
+                 MetricRange::kUnitInterval},
     MetricColumn{"mean_latency_steps", MetricKind::kReal,
-                 [](M m, int) { return m.mean_latency_steps(); }},
+                 [](M m, int) { return m.mean_latency_steps(); }, MetricRange::kNonNegative},
     MetricColumn{"episode_return", MetricKind::kReal, [](M m, int) { return m.episode_return; }},
     MetricColumn{"return_per_uav", MetricKind::kReal,
                  [](M m, int n) { return m.return_per_uav(n); }},
-    MetricColumn{"distance_km", MetricKind::kReal, [](M m, int) { return m.distance_km; }},
-    MetricColumn{"energy_wh", MetricKind::kReal, [](M m, int) { return m.energy_wh; }},
+    MetricColumn{"distance_km", MetricKind::kReal, [](M m, int) { return m.distance_km; },
+                 MetricRange::kNonNegative},
+    MetricColumn{"energy_wh", MetricKind::kReal, [](M m, int) { return m.energy_wh; },
+                 MetricRange::kNonNegative},
     MetricColumn{"conflicts", MetricKind::kCount, [](M m, int) { return double(m.conflicts); }},
     MetricColumn{"comm_contacts", MetricKind::kCount,
                  [](M m, int) { return double(m.comm_contacts); }},
@@ -94,6 +101,18 @@ std::vector<MetricColumn> make_columns() {
 }
 
 }  // namespace
+
+MetricRange metric_range(const MetricColumn& column) {
+  switch (column.kind) {
+    case MetricKind::kFlag:
+      return MetricRange::kZeroOrOne;
+    case MetricKind::kCount:
+      return MetricRange::kNonNegative;
+    case MetricKind::kReal:
+      break;
+  }
+  return column.real_range;
+}
 
 std::span<const MetricColumn> episode_metric_columns() {
   static const std::vector<MetricColumn> columns = make_columns();

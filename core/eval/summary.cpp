@@ -1,5 +1,6 @@
 #include "core/eval/summary.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -22,7 +23,24 @@ double student_t_975(int dof) {
   return z + g1 / dof + g2 / (static_cast<double>(dof) * dof);
 }
 
-MetricSummary summarise(const std::string& name, const std::vector<double>& values) {
+namespace {
+
+constexpr double kZ975 = 1.959963984540054;  // the normal distribution's 97.5% quantile
+
+// Wilson's score interval for a proportion P of N trials, at 95%.
+void wilson_interval(double p, int n, MetricSummary& s) {
+  const double z2 = kZ975 * kZ975;
+  const double denominator = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denominator;
+  const double half = kZ975 / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  s.ci95_low = std::max(0.0, centre - half);
+  s.ci95_high = std::min(1.0, centre + half);
+}
+
+}  // namespace
+
+MetricSummary summarise(const std::string& name, const std::vector<double>& values,
+                        MetricRange range) {
   MetricSummary s;
   s.name = name;
   double sum = 0.0;
@@ -38,6 +56,10 @@ MetricSummary summarise(const std::string& name, const std::vector<double>& valu
     return s;
   }
   s.mean = sum / s.count;
+  if (range == MetricRange::kZeroOrOne) {
+    wilson_interval(std::clamp(s.mean, 0.0, 1.0), s.count, s);
+    return s;
+  }
   if (s.count == 1) {
     s.ci95_low = s.ci95_high = nan;
     return s;
@@ -50,6 +72,8 @@ MetricSummary summarise(const std::string& name, const std::vector<double>& valu
       student_t_975(s.count - 1) * std::sqrt(squares / (s.count - 1)) / std::sqrt(s.count);
   s.ci95_low = s.mean - half_width;
   s.ci95_high = s.mean + half_width;
+  if (range != MetricRange::kAny) s.ci95_low = std::max(0.0, s.ci95_low);
+  if (range == MetricRange::kUnitInterval) s.ci95_high = std::min(1.0, s.ci95_high);
   return s;
 }
 
@@ -59,7 +83,7 @@ std::vector<MetricSummary> summarise_episodes(const std::vector<EpisodeMetrics>&
   std::vector<double> values(episodes.size());
   for (const MetricColumn& column : episode_metric_columns()) {
     for (size_t e = 0; e < episodes.size(); ++e) values[e] = column.value(episodes[e], fleet_size);
-    summaries.push_back(summarise(column.name, values));
+    summaries.push_back(summarise(column.name, values, metric_range(column)));
   }
   return summaries;
 }
