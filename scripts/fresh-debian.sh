@@ -34,7 +34,7 @@ fi
 
 mounted=()
 cleanup() {
-  for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[i]}" 2>/dev/null || true; done
+  for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -R -l "${mounted[i]}" 2>/dev/null || true; done
   if [ "$keep" = false ]; then rm -rf --one-file-system "$root"; else echo "root kept: $root"; fi
 }
 trap cleanup EXIT
@@ -52,9 +52,12 @@ elapsed "mmdebstrap --variant=apt bookworm" "$start"
 # What an installed system has and a bare root lacks: a name for localhost, a resolver.
 printf '127.0.0.1\tlocalhost\n::1\t\tlocalhost ip6-localhost ip6-loopback\n' > "$root/etc/hosts"
 cp /etc/resolv.conf "$root/etc/resolv.conf"
-for fs in proc sys dev dev/pts; do
+# Recursive binds: an installed system has /sys/fs/cgroup and /dev/pts under them, and
+# slurmd will not start without the cgroup file system.
+for fs in proc sys dev; do
   mkdir -p "$root/$fs"
-  mount --bind "/$fs" "$root/$fs"
+  mount --rbind "/$fs" "$root/$fs"
+  mount --make-rslave "$root/$fs"
   mounted+=("$root/$fs")
 done
 
