@@ -2,13 +2,13 @@
 // mixed precision as torch.autocast on CPU: bf16 inputs, fp32 accumulation and output,
 // while the parameters, their gradients and Adam's state stay fp32 (the master copy).
 //
-// bf16 runs on a matrix unit through oneDNN (gemm.h): Intel AMX (amx_tile + amx_bf16,
-// enabled by the OS). avx512_bf16 alone (AMD Zen 4, Intel Cooper Lake) is not enough: on
-// this project's Xeon, oneDNN 2.6 limited to avx512_core_bf16 ran the 128x512 by 512x256
-// product at 15.3 GFLOP/s against Eigen fp32's 14.4 in the same run (1.06x, before the
-// conversions to bf16), while AMX ran it at 92-128: bf16 without AMX would only lose
-// precision. So `auto` takes bf16 exactly where AMX is usable, and `bf16` is refused
-// elsewhere, naming what is missing.
+// bf16 runs through oneDNN (gemm.h) on the CPU's bf16 dot products: Intel AMX tiles
+// (amx_tile + amx_bf16, enabled by the OS) or avx512_bf16's vdpbf16ps (AMD Zen 4, Intel
+// Cooper Lake; oneDNN's avx512_core_bf16 kernels), both well ahead of fp32 on the paper's
+// network. A CPU without either has no bf16 arithmetic: oneDNN then converts bf16 to fp32
+// and runs slower than our fp32, so `bf16` is refused there, naming what is missing, and
+// `auto` takes bf16 exactly where the dot products exist. The measurements behind these
+// rules: experiments/speed/precision.md.
 //
 // The CPU's features are detected at run time (cpuid, xgetbv and the Linux permission
 // for AMX tile data), never at compile time: the same build runs on CPUs without AMX.
@@ -25,9 +25,9 @@ namespace uavmarl::nn {
 
 // kF32: fp32 by our own kernel (gemm.h), the same bits on every x86-64 CPU for a build's
 // instruction set. kF32Onednn: fp32 by oneDNN's matmul for training batches (more than 16
-// columns), which runs the paper network's products at 1.4x ours on an AMD EPYC
-// (bench nn), the same bits at any thread count on one machine, but oneDNN picks its
-// kernel and blocking by the CPU, so other CPUs may give other bits. kBf16: mixed precision.
+// columns), faster than ours (bench nn measures both), the same bits at any thread count on
+// one machine, but oneDNN picks its kernel and blocking by the CPU, so other CPUs may give
+// other bits. kBf16: mixed precision.
 enum class Precision { kF32, kF32Onednn, kBf16 };
 
 // "f32", "f32_onednn", "bf16".
