@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/serve/clock_limits.h"
+#include "core/serve/json_guard.h"
 #include "core/serve/state_json.h"
 
 namespace uavmarl {
@@ -40,16 +42,16 @@ std::variant<std::int64_t, std::string> integer_field(const json& body, const st
                                                       std::int64_t min, std::int64_t max) {
   const json& value = body.at(name);
   if (!value.is_number_integer()) {
-    return "'" + name + "' must be an integer, got " + type_of(value) + " " + value.dump();
+    return "'" + name + "' must be an integer, got " + describe_json_value(value);
   }
   if (value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(max)) {
     return "'" + name + "' must be in [" + std::to_string(min) + ", " + std::to_string(max) +
-           "], got " + value.dump();
+           "], got " + describe_json_value(value);
   }
   const auto v = value.get<std::int64_t>();
   if (v < min || v > max) {
     return "'" + name + "' must be in [" + std::to_string(min) + ", " + std::to_string(max) +
-           "], got " + value.dump();
+           "], got " + describe_json_value(value);
   }
   return v;
 }
@@ -57,6 +59,7 @@ std::variant<std::int64_t, std::string> integer_field(const json& body, const st
 }  // namespace
 
 std::variant<nlohmann::json, std::string> parse_json_object(std::string_view body) {
+  if (auto problem = json_shape_problem(body)) return *problem;
   json value = json::parse(body.begin(), body.end(), nullptr, /*allow_exceptions=*/false);
   if (value.is_discarded()) return std::string("the body is not valid JSON");
   if (!value.is_object()) return "the body must be a JSON object, got " + type_of(value);
@@ -66,7 +69,7 @@ std::variant<nlohmann::json, std::string> parse_json_object(std::string_view bod
 std::variant<OperatorRequest, std::string> parse_operator_request(const nlohmann::json& body,
                                                                   const Scenario& scenario) {
   if (auto field = unknown_field(body, {"clinic", "urgency"})) {
-    return "unknown field '" + *field + "'; a request has 'clinic' and 'urgency'";
+    return "unknown field " + quoted_text(*field) + "; a request has 'clinic' and 'urgency'";
   }
   if (!body.contains("clinic")) return std::string("missing field 'clinic' (a clinic's name)");
   if (!body.contains("urgency"))
@@ -81,13 +84,13 @@ std::variant<OperatorRequest, std::string> parse_operator_request(const nlohmann
   const auto found = std::find_if(clinics.begin(), clinics.end(),
                                   [&](const Facility& f) { return f.name == name; });
   if (found == clinics.end()) {
-    return "unknown clinic '" + name + "'; clinics are: " + clinic_names(scenario);
+    return "unknown clinic " + quoted_text(name) + "; clinics are: " + clinic_names(scenario);
   }
   request.clinic = static_cast<int>(found - clinics.begin());
   const auto parsed = urgency_from_name(urgency.get_ref<const std::string&>());
   if (!parsed) {
-    return "unknown urgency '" + urgency.get<std::string>() +
-           "'; urgencies are: critical, urgent, standard";
+    return "unknown urgency " + quoted_text(urgency.get_ref<const std::string&>()) +
+           "; urgencies are: critical, urgent, standard";
   }
   request.urgency = *parsed;
   return request;
@@ -104,12 +107,13 @@ std::variant<ControlCommand, std::string> parse_control(const nlohmann::json& bo
       std::find_if(grammar.actions.begin(), grammar.actions.end(),
                    [&](const auto& a) { return a.name == action.get<std::string>(); });
   if (found == grammar.actions.end()) {
-    return "unknown action '" + action.get<std::string>() + "'; actions are: " + list(action_names);
+    return "unknown action " + quoted_text(action.get_ref<const std::string&>()) +
+           "; actions are: " + list(action_names);
   }
   std::vector<std::string> allowed = found->fields;
   allowed.push_back("action");
   if (auto field = unknown_field(body, allowed)) {
-    return "unknown field '" + *field + "' for action '" + found->name +
+    return "unknown field " + quoted_text(*field) + " for action '" + found->name +
            "'; it takes: " + list(found->fields);
   }
   for (const std::string& field : found->required) {
@@ -126,7 +130,7 @@ std::variant<ControlCommand, std::string> parse_control(const nlohmann::json& bo
     const json& seed = body["seed"];
     if (!seed.is_number_integer() ||
         (seed.is_number_integer() && !seed.is_number_unsigned() && seed.get<std::int64_t>() < 0)) {
-      return "'seed' must be a non-negative integer, got " + seed.dump();
+      return "'seed' must be a non-negative integer, got " + describe_json_value(seed);
     }
     command.seed = seed.get<std::uint64_t>();
   }
@@ -142,8 +146,9 @@ std::variant<ControlCommand, std::string> parse_control(const nlohmann::json& bo
   }
   if (body.contains("steps_per_second")) {
     const json& speed = body["steps_per_second"];
-    if (!speed.is_number() || !(speed.get<double>() > 0.0) || speed.get<double>() > 1000.0) {
-      return "'steps_per_second' must be a number in (0, 1000], got " + speed.dump();
+    if (!speed.is_number() || !steps_per_second_allowed(speed.get<double>())) {
+      return "'steps_per_second' must be a number in " + steps_per_second_range() + ", got " +
+             describe_json_value(speed);
     }
     command.steps_per_second = speed.get<double>();
   }

@@ -4,6 +4,7 @@
 
 #include "core/config/field_binding.h"
 #include "core/error.h"
+#include "core/serve/clock_limits.h"
 
 namespace uavmarl {
 
@@ -32,9 +33,9 @@ const config::FieldBindings<ServeSettings>& serve_bindings() {
                .with_alias("port"),
            &ServeSettings::port);
     b.bind(real_field("steps_per_second", "steps/s",
-                      "Simulated steps per wall-clock second of the live simulation")
-               .above(0)
-               .at_most(1000),
+                      "Simulated steps per wall-clock second of the live simulation (replay: "
+                      "the starting speed); from 0.01 (one step per 100 s) to 1000")
+               .in_range(kSlowestStepsPerSecond, kFastestStepsPerSecond),
            &ServeSettings::steps_per_second);
     b.bind(integer_field("seed", "", "Seed of the first live episode; later episodes take the next")
                .at_least(0),

@@ -1,6 +1,9 @@
 #include "core/serve/simulation_clock.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "core/serve/clock_limits.h"
 
 namespace uavmarl {
 namespace {
@@ -12,12 +15,17 @@ constexpr auto kPausedPoll = std::chrono::milliseconds(20);
 // Behind by more than this, the clock forgets the missed ticks.
 constexpr auto kMaxLag = std::chrono::seconds(1);
 
-Clock::duration period(double steps_per_second) {
-  return std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(1.0 / steps_per_second));
-}
-
 }  // namespace
+
+Clock::duration SimulationClock::period(double steps_per_second) {
+  // Clamped first: 1 / x seconds for a tiny x is more nanoseconds than the clock's integer
+  // holds, and the overflowed period ticked without pause. NaN goes to the slowest pace.
+  const double pace =
+      std::isnan(steps_per_second)
+          ? kSlowestStepsPerSecond
+          : std::clamp(steps_per_second, kSlowestStepsPerSecond, kFastestStepsPerSecond);
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / pace));
+}
 
 SimulationClock::SimulationClock(boost::asio::io_context& io, ServeSession& session,
                                  StatePublisher& publisher)

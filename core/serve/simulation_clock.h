@@ -21,6 +21,9 @@ class SimulationClock {
   void start();
   void stop();
   std::uint64_t ticks() const { return ticks_; }
+  // The time between two ticks at STEPS_PER_SECOND, taken into [kSlowestStepsPerSecond,
+  // kFastestStepsPerSecond] (clock_limits.h) first, so it is always positive and finite.
+  static std::chrono::steady_clock::duration period(double steps_per_second);
 
  private:
   void schedule();
