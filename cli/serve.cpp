@@ -2,6 +2,7 @@
 // by a policy (--policy NAME or --checkpoint FILE), or the replay of an evaluation's
 // recorded episodes (--replay FILE.h5). Runs until SIGINT or SIGTERM (exit 130).
 #include <cstdio>
+#include <cstdlib>
 
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -15,6 +16,7 @@
 #include "core/serve/serve_keys.h"
 #include "core/serve/serve_policy.h"
 #include "core/serve/serve_runner.h"
+#include "core/serve/serve_token.h"
 
 namespace uavmarl::cli {
 namespace {
@@ -24,7 +26,24 @@ const CommandOptions kServeOptions{
     .values = {
         {"checkpoint", "FILE", "drive the live simulation with the policy trained into FILE"},
         {"replay", "FILE", "replay the episodes recorded in FILE (uavmarl eval --record K)"},
-        {"token", "TOKEN", "require 'Authorization: Bearer TOKEN' on every POST"}}};
+        {"token", "TOKEN",
+         "require 'Authorization: Bearer TOKEN' on every POST (seen by every user of this "
+         "machine in the process list: prefer --token-file or UAVMARL_SERVE_TOKEN)"},
+        {"token-file", "FILE", "as --token, with the token read from FILE (one line)"}}};
+
+// The token of --token, --token-file or UAVMARL_SERVE_TOKEN, and the warning when the
+// server can be reached from elsewhere and driven without one.
+std::string token_for(const ParsedCommandLine& parsed, const ServeSettings& settings) {
+  TokenSources sources;
+  sources.option = parsed.value("token");
+  sources.file = parsed.value("token-file");
+  if (const char* variable = std::getenv(kServeTokenVariable)) sources.environment = variable;
+  std::string token = serve_token(sources);
+  if (const auto warning = exposure_warning(settings.address, !token.empty())) {
+    std::fprintf(stderr, "%s\n", warning->c_str());
+  }
+  return token;
+}
 
 // A replay plays the file's own configuration: an environment key given anyway would be
 // silently ignored, so it is refused instead.
@@ -54,6 +73,7 @@ int run_serve(const Args& args) {
     return kExitOk;
   }
   const ServeSettings settings = serve_settings_from(parsed.config);
+  const std::string token = token_for(parsed, settings);
   const std::string replay = parsed.value("replay").value_or("");
   const std::string checkpoint = parsed.value("checkpoint").value_or("");
   if (!replay.empty() && (!checkpoint.empty() || !parsed.config.is_default("eval.policy"))) {
@@ -78,7 +98,7 @@ int run_serve(const Args& args) {
   ServeRun run;
   run.session = session.get();
   run.settings = settings;
-  run.token = parsed.value("token").value_or("");
+  run.token = token;
   run.stop = interrupt.flag();
   run.on_listening = [&](const std::string& address, int port) {
     const bool v6 = address.find(':') != std::string::npos;

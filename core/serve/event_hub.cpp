@@ -1,7 +1,5 @@
 #include "core/serve/event_hub.h"
 
-#include <algorithm>
-
 namespace uavmarl {
 
 std::shared_ptr<const std::string> frame_event(std::string_view name, std::string_view data) {
@@ -11,11 +9,16 @@ std::shared_ptr<const std::string> frame_event(std::string_view name, std::strin
   return std::make_shared<const std::string>(std::move(framed));
 }
 
+void EventHub::remove(const EventSink* sink) {
+  std::erase_if(sinks_, [&](const std::shared_ptr<EventSink>& s) { return s.get() == sink; });
+}
+
 void EventHub::broadcast(const std::shared_ptr<const std::string>& event) {
-  sinks_.erase(
-      std::remove_if(sinks_.begin(), sinks_.end(),
-                     [&](const std::shared_ptr<EventSink>& sink) { return !sink->send(event); }),
-      sinks_.end());
+  // Over a copy: a stream that refuses the event closes, and closing removes it from sinks_.
+  const std::vector<std::shared_ptr<EventSink>> sinks = sinks_;
+  for (const std::shared_ptr<EventSink>& sink : sinks) {
+    if (!sink->send(event)) remove(sink.get());
+  }
 }
 
 }  // namespace uavmarl

@@ -18,7 +18,10 @@ std::shared_ptr<const std::string> frame_event(std::string_view name, std::strin
 class EventHub {
  public:
   void add(std::shared_ptr<EventSink> sink) { sinks_.push_back(std::move(sink)); }
-  // Sends EVENT to every stream, dropping those that closed.
+  // A stream that closed leaves at once: with the clock paused nothing is broadcast, and
+  // closed streams waiting for the next broadcast held 20 kB each, for good.
+  void remove(const EventSink* sink);
+  // Sends EVENT to every stream, dropping those that refuse it.
   void broadcast(const std::shared_ptr<const std::string>& event);
   size_t size() const { return sinks_.size(); }
 

@@ -65,12 +65,12 @@ HttpAnswer HttpClient::request(const std::string& method, const std::string& tar
   if (req.method() == http::verb::unknown) req.method_string(method);
   req.set(http::field::host, impl_->host);
   req.keep_alive(true);
-  for (const auto& [name, value] : headers) req.set(name, value);
   if (!body.empty() || method == "POST") {
-    req.set(http::field::content_type, "application/json");
+    req.set(http::field::content_type, "application/json");  // HEADERS may name another
     req.body() = body;
     req.prepare_payload();
   }
+  for (const auto& [name, value] : headers) req.set(name, value);
   auto& stream = impl_->stream;
   if (stream.socket().non_blocking()) stream.socket().non_blocking(false);  // raw readers set it
   beast::error_code error;

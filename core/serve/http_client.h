@@ -26,7 +26,8 @@ class HttpClient {
   HttpClient& operator=(const HttpClient&) = delete;
 
   // Sends one request and reads the answer; throws std::runtime_error on a transport
-  // error (the server closed, a timeout). HEADERS are "Name: value" lines.
+  // error (the server closed, a timeout). HEADERS are set last: they replace the defaults
+  // (Host, Content-Type: application/json), so tests can send what a browser would.
   HttpAnswer request(const std::string& method, const std::string& target,
                      const std::string& body = "",
                      const std::map<std::string, std::string>& headers = {});

@@ -1,14 +1,14 @@
 #include "core/serve/http_server.h"
 
+#include <array>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/write.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <chrono>
-#include <deque>
-#include <optional>
 
 #include "core/error.h"
+#include "core/serve/http_connection.h"
 
 namespace uavmarl {
 namespace {
@@ -18,175 +18,65 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 using tcp = asio::ip::tcp;
 
-// Events a stream may have queued before it counts as stuck and is closed: a client that
-// stopped reading must not make the server hold its events forever.
-constexpr size_t kMaxQueuedEvents = 256;
+// A connection beyond serve.max_connections: answered 503 at once, then, its request
+// unread, closed once the client closes or after kLingerTime. Closing at once with the
+// request unread would reset the connection, and the client would lose the answer.
+constexpr auto kLingerTime = std::chrono::seconds(1);
 
-std::string status_line(int status) {
-  const auto reason = http::obsolete_reason(http::int_to_status(static_cast<unsigned>(status)));
-  return "HTTP/1.1 " + std::to_string(status) + " " + std::string(reason) + "\r\n";
-}
-
-// The header of an answer; the body goes out as its own buffer, so a cached state is
-// sent without a copy.
-std::string response_header(const HttpResponse& r, size_t body_size, bool keep_alive) {
-  std::string h = status_line(r.status);
-  h += "Content-Type: " + r.content_type + "\r\n";
-  h += "Content-Length: " + std::to_string(body_size) + "\r\n";
-  h += "Cache-Control: no-store\r\n";
-  if (!r.allow.empty()) h += "Allow: " + r.allow + "\r\n";
-  h += keep_alive ? "Connection: keep-alive\r\n\r\n" : "Connection: close\r\n\r\n";
-  return h;
-}
-
-class Connection : public EventSink, public std::enable_shared_from_this<Connection> {
+class Refusal : public std::enable_shared_from_this<Refusal> {
  public:
-  Connection(tcp::socket socket, const ServeSettings& settings, Routes& routes,
-             StatePublisher& publisher)
-      : stream_(std::move(socket)),
-        timeout_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-            std::chrono::duration<double>(settings.timeout_s))),
-        max_body_bytes_(static_cast<std::uint64_t>(settings.max_body_bytes)),
-        routes_(routes),
-        publisher_(publisher) {}
+  Refusal(tcp::socket socket, int max_connections, std::shared_ptr<OpenConnections> refusing)
+      : socket_(std::move(socket)), timer_(socket_.get_executor()), refusing_(std::move(refusing)) {
+    ++refusing_->count;
+    const std::string body =
+        "{\"error\":\"serve.max_connections = " + std::to_string(max_connections) +
+        " connections are open; try again later\"}";
+    answer_ =
+        "HTTP/1.1 503 Service Unavailable\r\nContent-Type: application/json\r\n"
+        "Content-Length: " +
+        std::to_string(body.size()) + "\r\nRetry-After: 1\r\nConnection: close\r\n\r\n" + body;
+  }
 
-  void start() { read_request(); }
+  ~Refusal() {
+    if (!closed_) --refusing_->count;
+  }
 
-  bool send(std::shared_ptr<const std::string> event) override {
-    if (closed_) return false;
-    if (queue_.size() >= kMaxQueuedEvents) {
-      close();
-      return false;
-    }
-    queue_.push_back(std::move(event));
-    if (queue_.size() == 1) write_event();
-    return true;
+  void start() {
+    timer_.expires_after(kLingerTime);
+    timer_.async_wait([self = shared_from_this()](beast::error_code) { self->close(); });
+    asio::async_write(socket_, asio::buffer(answer_),
+                      [self = shared_from_this()](beast::error_code e, size_t) {
+                        if (e) return self->close();
+                        beast::error_code ignored;
+                        self->socket_.shutdown(tcp::socket::shutdown_send, ignored);
+                        self->drain();
+                      });
   }
 
  private:
-  void read_request() {
-    parser_.emplace();
-    parser_->body_limit(max_body_bytes_);
-    stream_.expires_after(timeout_);
-    http::async_read(
-        stream_, buffer_, *parser_,
-        [self = shared_from_this()](beast::error_code e, size_t) { self->on_read(e); });
-  }
-
-  void on_read(beast::error_code error) {
-    if (error == http::error::body_limit) {
-      answer(error_response(413, "the body is over serve.max_body_bytes = " +
-                                     std::to_string(max_body_bytes_) + " bytes"),
-             false);
-      return;
-    }
-    if (error == http::error::end_of_stream || error == beast::error::timeout ||
-        error == asio::error::connection_reset || error == asio::error::operation_aborted) {
-      close();
-      return;
-    }
-    if (error) {
-      answer(error_response(400, "malformed HTTP request: " + error.message()), false);
-      return;
-    }
-    const auto& message = parser_->get();
-    HttpRequest request;
-    request.method = std::string(message.method_string());
-    request.target = std::string(message.target());
-    request.body = message.body();
-    if (auto it = message.find(http::field::authorization); it != message.end())
-      request.authorization = std::string(it->value());
-    HttpResponse response = answer_for(request);
-    const bool head = request.method == "HEAD";
-    if (response.event_stream && !head) {
-      start_event_stream();
-      return;
-    }
-    answer(std::move(response), message.keep_alive(), head);
-  }
-
-  // One request's answer; a failure inside is that request's 500, never the server's end.
-  HttpResponse answer_for(const HttpRequest& request) {
-    try {
-      return routes_.handle(request);
-    } catch (const std::exception& error) {
-      return error_response(500, std::string("internal error: ") + error.what());
-    }
-  }
-
-  // HEAD: the headers GET would send (its Content-Length included), without the body.
-  void answer(HttpResponse response, bool keep_alive, bool head = false) {
-    static const auto kEmpty = std::make_shared<const std::string>();
-    const auto full = response.body ? response.body : kEmpty;
-    header_ = response_header(response, full->size(), keep_alive);
-    body_ = head ? kEmpty : full;
-    stream_.expires_after(timeout_);
-    const std::array<asio::const_buffer, 2> buffers{asio::buffer(header_), asio::buffer(*body_)};
-    asio::async_write(stream_, buffers,
-                      [self = shared_from_this(), keep_alive](beast::error_code e, size_t) {
-                        if (e || !keep_alive) {
-                          self->close();
-                          return;
-                        }
-                        self->read_request();
-                      });
-  }
-
-  // The connection becomes a stream of events; the body ends when either side closes.
-  void start_event_stream() {
-    stream_.expires_never();
-    header_ = status_line(200) +
-              "Content-Type: text/event-stream\r\nCache-Control: no-store\r\n"
-              "Connection: close\r\n\r\n";
-    queue_.push_back(std::make_shared<const std::string>(header_));
-    write_event();
-    publisher_.subscribe(shared_from_this());
-    watch_for_close();
-  }
-
-  // A stream client sends nothing more: a read that ends means it went away.
-  void watch_for_close() {
-    stream_.socket().async_wait(
-        tcp::socket::wait_read, [self = shared_from_this()](beast::error_code e) {
-          if (e) return self->close();
-          char byte;
-          beast::error_code read_error;
-          const size_t n = self->stream_.socket().read_some(asio::buffer(&byte, 1), read_error);
-          if (read_error || n == 0) return self->close();
-          self->watch_for_close();
-        });
-  }
-
-  void write_event() {
-    if (closed_ || queue_.empty()) return;
-    asio::async_write(stream_, asio::buffer(*queue_.front()),
-                      [self = shared_from_this()](beast::error_code e, size_t) {
-                        if (e || self->closed_) return self->close();  // close() cleared it
-                        self->queue_.pop_front();
-                        self->write_event();
-                      });
+  void drain() {
+    socket_.async_read_some(asio::buffer(scratch_),
+                            [self = shared_from_this()](beast::error_code e, size_t) {
+                              if (e) return self->close();
+                              self->drain();
+                            });
   }
 
   void close() {
     if (closed_) return;
     closed_ = true;
-    queue_.clear();
+    --refusing_->count;
     beast::error_code ignored;
-    stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
-    stream_.socket().close(ignored);
+    timer_.cancel();
+    socket_.close(ignored);
   }
 
-  beast::tcp_stream stream_;
-  beast::flat_buffer buffer_;
-  std::optional<http::request_parser<http::string_body>> parser_;
-  std::chrono::steady_clock::duration timeout_;
-  std::uint64_t max_body_bytes_;
-  Routes& routes_;
-  StatePublisher& publisher_;
-  std::string header_;
-  std::shared_ptr<const std::string> body_;
-  std::deque<std::shared_ptr<const std::string>> queue_;
+  tcp::socket socket_;
+  asio::steady_timer timer_;
+  std::shared_ptr<OpenConnections> refusing_;
   bool closed_ = false;
+  std::string answer_;
+  std::array<char, 4096> scratch_{};
 };
 
 }  // namespace
@@ -208,13 +98,26 @@ struct HttpServer::Impl {
       // Answers go out whole in one write; Nagle's delay would only hold them back.
       beast::error_code ignored;
       socket.set_option(tcp::no_delay(true), ignored);
-      std::make_shared<Connection>(std::move(socket), settings, routes, publisher)->start();
+      admit(std::move(socket));
       accept();
     });
   }
 
+  // Within serve.max_connections a connection is served; beyond, refused with 503, and
+  // beyond as many refusals lingering, closed without a word.
+  void admit(tcp::socket socket) {
+    if (open->count < settings.max_connections) {
+      std::make_shared<HttpConnection>(std::move(socket), settings, routes, publisher, open)
+          ->start();
+    } else if (refusing->count < settings.max_connections) {
+      std::make_shared<Refusal>(std::move(socket), settings.max_connections, refusing)->start();
+    }
+  }
+
   tcp::acceptor acceptor;
   asio::steady_timer retry;  // the next accept after a failed one
+  std::shared_ptr<OpenConnections> open = std::make_shared<OpenConnections>();
+  std::shared_ptr<OpenConnections> refusing = std::make_shared<OpenConnections>();
   ServeSettings settings;
   Routes& routes;
   StatePublisher& publisher;

@@ -1,9 +1,9 @@
 // The HTTP/1.1 server of `uavmarl serve` on Boost.Asio and Boost.Beast: accepts on the
-// configured address, reads requests with a body limit (413 beyond serve.max_body_bytes)
-// and an idle limit (a client that sends no complete request within serve.timeout_s is
-// disconnected, so slow or half-open clients cannot hold connections), hands them to the
-// routes and writes the answers; keeps GET /api/events connections open as
-// server-sent event streams. Everything runs on the thread that runs the io_context.
+// configured address and hands each connection to an HttpConnection (http_connection.h:
+// requests, answers, event streams and their limits). It counts the open connections:
+// beyond serve.max_connections a new one is answered 503 and closed, so a flood of
+// clients (event streams that never end, say) cannot take every descriptor and leave
+// later clients hanging. Everything runs on the thread that runs the io_context.
 #pragma once
 
 #include <boost/asio/io_context.hpp>

@@ -12,6 +12,9 @@ struct HttpRequest {
   std::string target;  // path and query, e.g. "/api/state" or "/?step=12"
   std::string body;
   std::string authorization;  // the Authorization header, empty when absent
+  std::string host;           // the Host header, empty when absent
+  std::string origin;         // the Origin header, empty when absent
+  std::string content_type;   // the Content-Type header, empty when absent
 };
 
 struct HttpResponse {

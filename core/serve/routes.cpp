@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "core/embedded.h"
+#include "core/serve/json_guard.h"
 #include "core/serve/request_json.h"
 #include "core/serve/state_json.h"
 
@@ -73,6 +74,8 @@ Routes::Routes(ServeSession& session, StatePublisher& publisher, std::string tok
     : session_(session), publisher_(publisher), token_(std::move(token)) {}
 
 HttpResponse Routes::handle(const HttpRequest& request) {
+  if (auto problem = host_problem(site_, request.host)) return error_response(403, *problem);
+  if (auto problem = origin_problem(site_, request.origin)) return error_response(403, *problem);
   const std::string path(path_of(request.target));
   const Route* route = find_route(path);
   if (!route) return error_response(404, "no such path '" + path + "'; see core/serve/API.md");
@@ -97,6 +100,11 @@ HttpResponse Routes::post(const HttpRequest& request, const std::string& path) {
     return error_response(401, request.authorization.empty()
                                    ? "this server needs a token: send 'Authorization: Bearer TOKEN'"
                                    : "wrong token");
+  }
+  if (!is_json_media_type(request.content_type)) {
+    std::string message = "a POST must be sent with 'Content-Type: application/json'";
+    if (!request.content_type.empty()) message += ", not " + quoted_text(request.content_type);
+    return error_response(415, message);
   }
   auto parsed = parse_json_object(request.body);
   if (const auto* error = std::get_if<std::string>(&parsed)) return error_response(400, *error);

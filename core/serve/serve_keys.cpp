@@ -64,6 +64,40 @@ const config::FieldBindings<ServeSettings>& serve_bindings() {
         integer_field("trail_steps", "steps", "Recent cells of each UAV kept for the page's trails")
             .in_range(0, 1000),
         &ServeSettings::trail_steps);
+    b.bind(integer_field("max_connections", "connections",
+                         "Connections open at once, event streams included; one more is "
+                         "answered 503 and closed")
+               .in_range(1, 100000),
+           &ServeSettings::max_connections);
+    b.bind(integer_field("max_streams", "streams",
+                         "Event streams (GET /api/events) open at once; one more is answered 503")
+               .in_range(1, 100000),
+           &ServeSettings::max_streams);
+    b.bind(real_field("connection_lifetime_s", "s",
+                      "A kept-alive connection older than this is closed after its next answer")
+               .above(0)
+               .at_most(86400),
+           &ServeSettings::connection_lifetime_s);
+    b.bind(real_field("stream_idle_s", "s",
+                      "An event stream that got no event for this long is closed (a browser "
+                      "reconnects and gets the whole state)")
+               .above(0)
+               .at_most(86400),
+           &ServeSettings::stream_idle_s);
+    b.bind(real_field("stream_lifetime_s", "s",
+                      "An event stream is closed this long after it opened (a browser reconnects)")
+               .above(0)
+               .at_most(7 * 86400),
+           &ServeSettings::stream_lifetime_s);
+    b.bind(integer_field("stream_queue_bytes", "bytes",
+                         "Events a stream may have queued unsent; a client that reads too slowly "
+                         "to stay under it is dropped")
+               .in_range(64 << 10, std::int64_t{1} << 30),
+           &ServeSettings::stream_queue_bytes);
+    b.bind(string_field("allowed_hosts",
+                        "Comma-separated host names the server answers to besides loopback "
+                        "names and addresses (the Host and Origin headers; DNS rebinding)"),
+           &ServeSettings::allowed_hosts);
     return b;
   }();
   return b;

@@ -4,7 +4,10 @@
 //
 // Keys: serve.address, serve.port, serve.steps_per_second, serve.seed, serve.arrivals
 // (on|off), serve.episode_end (reset|pause), serve.start_paused, serve.max_body_bytes,
-// serve.timeout_s, serve.trail_steps.
+// serve.timeout_s, serve.trail_steps, and the limits of core/serve/API.md "Limits":
+// serve.max_connections, serve.max_streams, serve.connection_lifetime_s,
+// serve.stream_idle_s, serve.stream_lifetime_s, serve.stream_queue_bytes,
+// serve.allowed_hosts.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +33,13 @@ struct ServeSettings {
   std::int64_t max_body_bytes = 16384;
   double timeout_s = 10.0;
   int trail_steps = 12;
+  int max_connections = 128;                  // open at once, event streams included; beyond: 503
+  int max_streams = 32;                       // event streams open at once; beyond: 503
+  double connection_lifetime_s = 600.0;       // a kept-alive connection is closed after this
+  double stream_idle_s = 300.0;               // a stream that got no event for this long is closed
+  double stream_lifetime_s = 3600.0;          // a stream is closed this long after it opened
+  std::int64_t stream_queue_bytes = 8 << 20;  // a stream's unsent events beyond: dropped
+  std::string allowed_hosts;  // comma-separated host names accepted besides loopback
 };
 
 // Throws UsageError naming serve.address when it is not an IPv4 or IPv6 address.

@@ -30,6 +30,7 @@ std::uint64_t run_serve(const ServeRun& run) {
   StatePublisher publisher(*run.session);
   Routes routes(*run.session, publisher, run.token);
   HttpServer server(io, run.settings, routes, publisher);
+  routes.serve_at({run.settings.address, server.port(), host_list(run.settings.allowed_hosts)});
   SimulationClock clock(io, *run.session, publisher);
   if (run.on_listening) run.on_listening(server.address(), server.port());
   clock.start();

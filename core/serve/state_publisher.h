@@ -21,6 +21,8 @@ class StatePublisher {
   std::shared_ptr<const std::string> state_text() const { return state_text_; }
   // A new stream starts with the whole state.
   void subscribe(std::shared_ptr<EventSink> sink);
+  // A stream that closed; it gets nothing more.
+  void unsubscribe(const EventSink* sink) { hub_.remove(sink); }
   size_t subscribers() const { return hub_.size(); }
 
  private:

@@ -269,7 +269,7 @@ TEST_F(ServeApi, ASilentOrHalfSentClientIsDisconnected) {
   HttpClient silent("127.0.0.1", server_.port());  // connects and sends nothing
   HttpClient half_body("127.0.0.1", server_.port());
   half_body.send_raw(
-      "POST /api/requests HTTP/1.1\r\nHost: t\r\nContent-Length: 100\r\n\r\n{\"clinic\"");
+      "POST /api/requests HTTP/1.1\r\nHost: localhost\r\nContent-Length: 100\r\n\r\n{\"clinic\"");
   EXPECT_EQ(silent.read_until_closed(std::chrono::milliseconds(5000)), "<closed>");
   EXPECT_EQ(half_body.read_until_closed(std::chrono::milliseconds(5000)), "<closed>");
   EXPECT_EQ(get_state(client_)["tasks"].size(), 0u);  // the half request changed nothing
@@ -284,7 +284,7 @@ TEST_F(ServeApi, MalformedHttpIsRefused) {
 
 TEST_F(ServeApi, APathOfInvalidUtf8IsANotFoundAndTheServerGoesOn) {
   HttpClient raw("127.0.0.1", server_.port());
-  raw.send_raw("GET /\xff\xfe HTTP/1.1\r\nHost: t\r\nConnection: close\r\n\r\n");
+  raw.send_raw("GET /\xff\xfe HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n");
   const std::string answer = raw.read_until_closed(std::chrono::milliseconds(5000));
   EXPECT_NE(answer.find("404 Not Found"), std::string::npos) << answer;
   EXPECT_NE(answer.find("\"error\""), std::string::npos) << answer;
@@ -294,7 +294,7 @@ TEST_F(ServeApi, APathOfInvalidUtf8IsANotFoundAndTheServerGoesOn) {
 TEST_F(ServeApi, HeadSendsGetsHeadersWithoutTheBodyAndOpensNoStream) {
   const auto get = client_.get("/api/state");
   HttpClient head("127.0.0.1", server_.port());
-  head.send_raw("HEAD /api/state HTTP/1.1\r\nHost: t\r\nConnection: close\r\n\r\n");
+  head.send_raw("HEAD /api/state HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n");
   const std::string headers = head.read_until_closed(std::chrono::milliseconds(5000));
   EXPECT_NE(headers.find("200 OK"), std::string::npos) << headers;
   EXPECT_NE(headers.find("Content-Length: " + std::to_string(get.body.size()) + "\r\n"),
@@ -304,7 +304,7 @@ TEST_F(ServeApi, HeadSendsGetsHeadersWithoutTheBodyAndOpensNoStream) {
       << "a body followed the headers:\n"
       << headers;
   HttpClient raw("127.0.0.1", server_.port());
-  raw.send_raw("HEAD /api/events HTTP/1.1\r\nHost: t\r\nConnection: close\r\n\r\n");
+  raw.send_raw("HEAD /api/events HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n");
   const std::string answer = raw.read_until_closed(std::chrono::milliseconds(5000));
   EXPECT_NE(answer.find("200 OK"), std::string::npos) << answer;
   EXPECT_EQ(answer.find("event:"), std::string::npos) << answer;  // headers only, then closed
@@ -312,7 +312,7 @@ TEST_F(ServeApi, HeadSendsGetsHeadersWithoutTheBodyAndOpensNoStream) {
 
 TEST_F(ServeApi, EventsDeliverTheStateThenOneDeltaPerStep) {
   HttpClient stream("127.0.0.1", server_.port());
-  stream.send_raw("GET /api/events HTTP/1.1\r\nHost: test\r\n\r\n");
+  stream.send_raw("GET /api/events HTTP/1.1\r\nHost: localhost\r\n\r\n");
   std::string received;
   ASSERT_TRUE(stream.read_until("event: state\ndata: ", received, std::chrono::seconds(5)));
   ASSERT_TRUE(stream.read_until("\n\n", received, std::chrono::seconds(5)));
