@@ -1,5 +1,6 @@
 #include "core/io/dataset.h"
 
+#include <cstdint>
 #include <string>
 
 #include "core/io/check.h"
@@ -17,6 +18,18 @@ std::vector<hsize_t> Dataset::dims() const {
         "get the dimensions of " + name);
   return dims;
 }
+
+std::uint64_t Dataset::declared_bytes() const {
+  const std::string name = object_name(id());
+  Handle type = adopt(H5Dget_type(id()), H5Tclose, "get the type of " + name);
+  // A long double, so that a forged extent of 2^63 rows cannot wrap around to little.
+  long double bytes = static_cast<long double>(H5Tget_size(type.get()));
+  for (const hsize_t d : dims()) bytes *= static_cast<long double>(d);
+  constexpr auto kMax = static_cast<long double>(UINT64_MAX);
+  return bytes >= kMax ? UINT64_MAX : static_cast<std::uint64_t>(bytes);
+}
+
+std::uint64_t Dataset::stored_bytes() const { return H5Dget_storage_size(id()); }
 
 Dataset open_dataset(Location loc, std::string_view path) {
   const std::string path_text(path);

@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -19,6 +20,11 @@ class Dataset {
 
   // The extent of each dimension; empty for a scalar dataset.
   std::vector<hsize_t> dims() const;
+  // What reading it whole takes in memory (elements times the stored element size), and
+  // what its data takes in the file (0 for a dataset declared but never written). A
+  // reader of an untrusted file compares the two before it allocates.
+  std::uint64_t declared_bytes() const;
+  std::uint64_t stored_bytes() const;
 
  private:
   Handle handle_;

@@ -48,6 +48,10 @@ Group require_group(Location loc, std::string_view path) {
   return exists(loc, path) ? open_group(loc, path) : create_group(loc, path);
 }
 
+bool names_group(Location loc, std::string_view path) {
+  return exists(loc, path) && is_group(loc.id(), std::string(path));
+}
+
 bool exists(Location loc, std::string_view path) {
   std::string prefix = path.starts_with('/') ? "/" : "";
   std::size_t begin = prefix.size();

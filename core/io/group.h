@@ -32,6 +32,9 @@ Group require_group(Location loc, std::string_view path);
 // an intermediate component is missing or is not a group.
 bool exists(Location loc, std::string_view path);
 
+// Whether PATH exists and is a group (false for a dataset there: a damaged file).
+bool names_group(Location loc, std::string_view path);
+
 // The names of the links directly in GROUP, in name order.
 std::vector<std::string> list_members(Location group);
 

@@ -1,19 +1,10 @@
 #include "core/serve/replay_session.h"
 
-#include <charconv>
-
 #include <algorithm>
 #include <filesystem>
+#include <new>
 
-#include "core/config/config.h"
-#include "core/config/ini_source.h"
-#include "core/env/env_keys.h"
 #include "core/error.h"
-#include "core/io/array.h"
-#include "core/io/attribute.h"
-#include "core/io/file.h"
-#include "core/io/group.h"
-#include "core/io/table_io.h"
 #include "core/serve/request_json.h"
 #include "core/serve/state_json.h"
 
@@ -32,86 +23,25 @@ const ControlGrammar& replay_grammar() {
   return grammar;
 }
 
-h5::File open_result(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw UsageError("--replay: '" + path + "' is not a file");
-  }
-  try {
-    return h5::File::open_read_only(path);
-  } catch (const RunError& e) {
-    throw UsageError("--replay: '" + path + "' is not a readable HDF5 file (" + e.what() + ")");
-  }
-}
-
-RecordedEpisode read_episode(const h5::File& file, const std::string& name, int fleet,
-                             const std::vector<int64_t>& indices,
-                             const std::vector<std::string>& seeds, const std::string& path) {
-  RecordedEpisode e;
-  const auto parse = [&](const std::string& text, auto& out, const char* what) {
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), out);
-    if (error != std::errc() || end != text.data() + text.size()) {
-      throw UsageError("--replay: '" + path + "': " + what + " '" + text +
-                       "' is not a number; the file is damaged");
-    }
-  };
-  parse(name, e.episode, "recorded episode");
-  const auto row = std::find(indices.begin(), indices.end(), e.episode);
-  if (row == indices.end()) {
-    throw UsageError("--replay: '" + path + "': recorded episode " + name +
-                     " has no row in /eval/episodes");
-  }
-  parse(seeds[static_cast<size_t>(row - indices.begin())], e.seed, "episode seed");
-  const h5::Group group = h5::open_group(file, "eval/trajectories/" + name);
-  auto actions = h5::read_array<int8_t>(group, "actions");
-  auto positions = h5::read_array<int16_t>(group, "positions");
-  auto final_positions = h5::read_array<int16_t>(group, "final_state/positions");
-  if (actions.dims.size() != 2 || static_cast<int>(actions.dims[1]) != fleet ||
-      positions.dims.size() != 3 || positions.dims[0] != actions.dims[0] ||
-      static_cast<int>(positions.dims[1]) != fleet || positions.dims[2] != 2 ||
-      final_positions.data.size() != static_cast<size_t>(fleet) * 2) {
-    throw UsageError("--replay: '" + path + "': episode " + name + " is not shaped for " +
-                     std::to_string(fleet) + " UAVs (actions, positions, final_state/positions)");
-  }
-  e.steps = static_cast<int>(actions.dims[0]);
-  e.actions = std::move(actions.data);
-  e.positions = std::move(positions.data);
-  e.final_positions = std::move(final_positions.data);
-  return e;
-}
-
 }  // namespace
 
 ReplaySession::ReplaySession(const std::string& path, const config::Schema& schema,
                              const ServeSettings& settings)
     : path_(path), playing_(!settings.start_paused), steps_per_second_(settings.steps_per_second) {
-  const h5::File file = open_result(path);
-  if (!h5::has_attr(file, "config") || !h5::exists(file, "eval/episodes")) {
+  RecordedRun run = read_recorded_run(path, schema);
+  env_config_ = run.env;
+  scenario_ = std::move(run.scenario);
+  policy_ = std::move(run.policy);
+  episodes_ = std::move(run.episodes);
+  try {
+    env_ = std::make_unique<Env>(env_config_, scenario_);
+  } catch (const std::bad_alloc&) {
     throw UsageError("--replay: '" + path +
-                     "' is not an evaluation result (no config attribute or /eval/episodes); "
-                     "pass a file written by uavmarl eval --record K");
+                     "': its stored fleet.size = " + std::to_string(env_config_.fleet_size) +
+                     " needs more memory than this machine has");
   }
-  if (!h5::exists(file, "eval/trajectories") ||
-      h5::list_members(h5::open_group(file, "eval/trajectories")).empty()) {
-    throw UsageError("--replay: '" + path +
-                     "' holds no recorded episodes; run uavmarl eval with --record K (K >= 1)");
-  }
-  config::Config stored(schema);
-  config::apply_ini_text(stored, h5::read_string_attr(file, "config"), path + ":config");
-  env_config_ = env_config_from(stored);
-  scenario_ = Scenario::load(env_config_);
-  env_ = std::make_unique<Env>(env_config_, scenario_);
   trails_ = std::make_unique<Trails>(env_config_.fleet_size, settings.trail_steps);
   rewards_.resize(env_config_.fleet_size);
-  policy_ = h5::exists(file, "eval/summary")
-                ? h5::read_string_attr(h5::open_group(file, "eval/summary"), "policy")
-                : h5::read_string_attr(file, "algorithm");
-  const auto indices = h5::read_column<int64_t>(file, "eval/episodes", "episode");
-  const auto seeds = h5::read_column<std::string>(file, "eval/episodes", "seed");
-  for (const std::string& name : h5::list_members(h5::open_group(file, "eval/trajectories"))) {
-    episodes_.push_back(read_episode(file, name, env_config_.fleet_size, indices, seeds, path));
-  }
-  std::sort(episodes_.begin(), episodes_.end(),
-            [](const auto& a, const auto& b) { return a.episode < b.episode; });
   for (const RecordedEpisode& episode : episodes_) {
     try {
       verify(episode);

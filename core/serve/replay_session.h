@@ -14,20 +14,12 @@
 
 #include "core/config/schema.h"
 #include "core/env/env.h"
+#include "core/serve/replay_file.h"
 #include "core/serve/serve_keys.h"
 #include "core/serve/serve_session.h"
 #include "core/serve/trails.h"
 
 namespace uavmarl {
-
-struct RecordedEpisode {
-  int episode = 0;  // its index in the evaluation (/eval/trajectories/<episode>)
-  std::uint64_t seed = 0;
-  int steps = 0;
-  std::vector<int8_t> actions;           // [steps, fleet]
-  std::vector<int16_t> positions;        // [steps, fleet, 2]: before each step
-  std::vector<int16_t> final_positions;  // [fleet, 2]
-};
 
 class ReplaySession : public ServeSession {
  public:
