@@ -21,7 +21,8 @@ void save_value_norm(h5::Location group, const std::optional<ValueNormalizer>& n
 void load_value_norm(h5::Location group, std::optional<ValueNormalizer>& norm);
 
 void save_obs_norm(h5::Location group, const ObsNormalizer& norm);
-// Throws RunError for moments of another width (a damaged checkpoint).
+// Throws RunError for moments of another width, UsageError for NaN or an infinity (a
+// damaged checkpoint; so does load_value_norm).
 void load_obs_norm(h5::Location group, ObsNormalizer& norm);
 
 }  // namespace uavmarl

@@ -2,6 +2,8 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,7 +57,20 @@ void write_tensor(h5::Location group, const std::string& name, const Matrix<S>& 
             "overwrite checkpoint tensor " + label);
 }
 
-// Reads NAME under GROUP after checking it exists with SHAPE's shape.
+// A NaN or infinite weight, moment or optimizer state is damage, never a value a run
+// wrote: a policy with NaN weights acts without a word (and delivers nothing), and a
+// resumed run would train on garbage.
+template <class S>
+void refuse_non_finite(const std::vector<S>& values, const std::string& label) {
+  const auto bad =
+      std::find_if(values.begin(), values.end(), [](S v) { return !std::isfinite(v); });
+  if (bad == values.end()) return;
+  throw UsageError("checkpoint tensor " + label + " holds " +
+                   (std::isnan(*bad) ? "NaN" : "an infinity") + " (element " +
+                   std::to_string(bad - values.begin()) + "); the checkpoint is damaged");
+}
+
+// Reads NAME under GROUP after checking it exists with SHAPE's shape and finite values.
 template <class S>
 RowMajorMatrix<S> read_tensor(h5::Location group, const std::string& name, const Matrix<S>& shape) {
   const std::vector<hsize_t> want = dims_of(shape);
@@ -70,6 +85,7 @@ RowMajorMatrix<S> read_tensor(h5::Location group, const std::string& name, const
                      " (a checkpoint of another network shape?)");
   }
   h5::Array<S> array = h5::read_array<S>(group, name);
+  refuse_non_finite<S>(array.data, h5::child_name(group.id(), name));
   return Eigen::Map<const RowMajorMatrix<S>>(array.data.data(), shape.rows(), shape.cols());
 }
 

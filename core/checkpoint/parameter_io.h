@@ -11,7 +11,8 @@
 // (a run checkpoints into the same group each time). Loading first checks that every
 // tensor of the set is in the group with the set's shape, and only then copies: a
 // checkpoint from another network shape or fleet size throws UsageError naming the tensor,
-// the expected and the found shape, and leaves the set untouched. A tensor stored with
+// the expected and the found shape, and leaves the set untouched; so does a tensor that
+// holds NaN or an infinity (damage: no run writes one). A tensor stored with
 // another element type is a RunError from core/io (checkpoints never convert silently).
 #pragma once
 

@@ -168,6 +168,21 @@ void refuse_interrupted_run(const fs::path& result_path) {
   throw UsageError(what + " pass --overwrite to start again");
 }
 
+// A result file is there: a finished run, unless it cannot be read (cut short by a full
+// disk or a copy, say), which is not "finished" but damaged.
+[[noreturn]] void refuse_finished_run(const fs::path& result_path) {
+  try {
+    const h5::File file = h5::File::open_read_only(result_path);
+    h5::read_string_attr(file, "config");
+    h5::table_rows(file, "train/curve");
+  } catch (const std::exception& e) {
+    throw UsageError("--resume: " + quoted(result_path) + " is damaged (" + e.what() +
+                     "); it cannot be resumed: remove it, or train again with --overwrite");
+  }
+  throw UsageError("--resume: " + quoted(result_path) +
+                   " is a finished run (trained and evaluated); there is nothing to resume");
+}
+
 }  // namespace
 
 fs::path result_path_of(const fs::path& any_run_file) {
@@ -206,8 +221,7 @@ TrainJobResult run_train_job(const TrainJob& job) {
 TrainJobResult resume_train_job(const TrainJob& job, const config::Schema& schema) {
   const fs::path& result_path = job.out_path;
   if (file_exists(result_path) && job.existing == h5::ExistingFile::kRefuse) {
-    throw UsageError("--resume: " + quoted(result_path) +
-                     " is a finished run (trained and evaluated); there is nothing to resume");
+    refuse_finished_run(result_path);
   }
   const fs::path checkpoint_path = checkpoint_path_for(result_path);
   if (!file_exists(checkpoint_path)) {
