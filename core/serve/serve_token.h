@@ -14,9 +14,9 @@ namespace uavmarl {
 inline constexpr const char* kServeTokenVariable = "UAVMARL_SERVE_TOKEN";
 
 struct TokenSources {
-  std::optional<std::string> option;       // --token
-  std::optional<std::string> file;         // --token-file
-  std::optional<std::string> environment;  // UAVMARL_SERVE_TOKEN, when set
+  std::optional<std::string> option{};       // --token
+  std::optional<std::string> file{};         // --token-file
+  std::optional<std::string> environment{};  // UAVMARL_SERVE_TOKEN, when set
 };
 
 // The token, or empty when no source is given (POSTs then need none). Throws UsageError
