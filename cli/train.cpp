@@ -49,7 +49,7 @@ void print_result(const TrainJobResult& r) {
               static_cast<long long>(p.env_steps), static_cast<long long>(p.agent_steps), p.wall_s,
               r.fleet_size);
   std::printf("final evaluation, %zu episodes:\n", r.eval.episodes.size());
-  std::fputs(format_eval_table(summarise_episodes(r.eval.episodes, r.fleet_size)).c_str(), stdout);
+  std::fputs(format_eval_table(summarise_evaluation(r.eval, r.fleet_size)).c_str(), stdout);
 }
 
 }  // namespace

@@ -14,12 +14,14 @@ struct Worker {
   Worker(const EnvConfig& config, std::shared_ptr<const Scenario> scenario,
          const PolicyFactory& make_policy, bool stochastic)
       : env(config, scenario),
+        bound(config),
         observations(static_cast<size_t>(config.fleet_size) * env.observation_size()),
         actions(config.fleet_size),
         rewards(config.fleet_size) {
     policy = make_policy(PolicyContext{config, *scenario, stochastic});
   }
   Env env;
+  MissionBoundTracker bound;
   std::unique_ptr<Policy> policy;
   std::vector<float> observations;
   std::vector<int8_t> actions;
@@ -31,12 +33,14 @@ void play_episode(Worker& w, uint64_t seed, Trajectory* trajectory) {
   w.env.set_record_tasks(trajectory != nullptr);
   w.policy->begin_episode(w.env, seed);
   if (trajectory) trajectory->begin(w.env);
+  w.bound.begin(w.env);
   StepResult end;
   while (!w.env.done()) {
     w.env.write_observations(w.observations);
     w.policy->act(w.env, w.observations, w.actions);
     if (trajectory) trajectory->record_decision(w.env, w.observations, w.actions);
     end = w.env.step(w.actions, w.rewards);
+    w.bound.observe(w.env);
     if (trajectory) trajectory->record_outcome(w.env, w.rewards);
   }
   if (trajectory) trajectory->record_end(w.env, end);
@@ -53,6 +57,7 @@ EvaluationResult evaluate(const EnvConfig& config, std::shared_ptr<const Scenari
   const auto start = std::chrono::steady_clock::now();
   EvaluationResult result;
   result.episodes.resize(options.episodes);
+  result.bounds.resize(options.episodes);
   const int recorded = std::min(options.record, options.episodes);
   result.trajectories.resize(recorded);
   std::vector<uint8_t> finished(options.episodes, 0);
@@ -69,6 +74,7 @@ EvaluationResult evaluate(const EnvConfig& config, std::shared_ptr<const Scenari
     if (trajectory) trajectory->episode = e;
     play_episode(*worker, evaluation_episode_seed(options.seed, e), trajectory);
     result.episodes[e] = worker->env.metrics();
+    result.bounds[e] = worker->bound.bound();
     finished[e] = 1;
     if (options.on_progress) {
       std::lock_guard lock(progress_mutex);
@@ -81,6 +87,7 @@ EvaluationResult evaluate(const EnvConfig& config, std::shared_ptr<const Scenari
   if (complete < finished.size()) {
     result.interrupted = true;
     result.episodes.resize(complete);
+    result.bounds.resize(complete);
     if (result.trajectories.size() > complete) result.trajectories.resize(complete);
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/env/episode_metrics.h"
+#include "core/eval/mission_bound.h"
 #include "core/eval/trajectory.h"
 #include "core/policy.h"
 
@@ -30,6 +31,7 @@ struct EvaluationOptions {
 
 struct EvaluationResult {
   std::vector<EpisodeMetrics> episodes;  // in episode order
+  std::vector<MissionBound> bounds;      // each episode's mission-length lower bound
   std::vector<Trajectory> trajectories;
   bool interrupted = false;
   double wall_s = 0.0;

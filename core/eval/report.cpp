@@ -39,6 +39,7 @@ std::string format_eval_table(const std::vector<MetricSummary>& summaries) {
       {"deaths per episode", "deaths"},
       {"delivered per episode", "delivered"},
       {"episode return", "episode_return"},
+      {"mission length / lower bound", "mission_over_bound"},
   };
   std::string table = "  metric                             mean   95% interval\n";
   for (const auto& [label, name] : kRows) {

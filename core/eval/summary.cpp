@@ -88,4 +88,17 @@ std::vector<MetricSummary> summarise_episodes(const std::vector<EpisodeMetrics>&
   return summaries;
 }
 
+std::vector<MetricSummary> summarise_evaluation(const EvaluationResult& result, int fleet_size) {
+  std::vector<MetricSummary> summaries = summarise_episodes(result.episodes, fleet_size);
+  if (result.bounds.size() != result.episodes.size()) return summaries;
+  std::vector<double> values(result.episodes.size());
+  for (const BoundColumn& column : mission_bound_columns()) {
+    for (size_t e = 0; e < values.size(); ++e) {
+      values[e] = column.value(result.episodes[e], result.bounds[e]);
+    }
+    summaries.push_back(summarise(column.name, values, column.range));
+  }
+  return summaries;
+}
+
 }  // namespace uavmarl

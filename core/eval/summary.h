@@ -19,6 +19,7 @@
 
 #include "core/env/episode_metrics.h"
 #include "core/eval/episode_columns.h"
+#include "core/eval/evaluator.h"
 
 namespace uavmarl {
 
@@ -34,6 +35,9 @@ MetricSummary summarise(const std::string& name, const std::vector<double>& valu
                         MetricRange range = MetricRange::kAny);
 std::vector<MetricSummary> summarise_episodes(const std::vector<EpisodeMetrics>& episodes,
                                               int fleet_size);
+// The episodes' metrics and, where the evaluation has them, the mission bound's columns
+// (core/eval/mission_bound.h).
+std::vector<MetricSummary> summarise_evaluation(const EvaluationResult& result, int fleet_size);
 // Two-sided 97.5% quantile of Student's t with `dof` degrees of freedom.
 double student_t_975(int dof);
 

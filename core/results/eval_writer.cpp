@@ -1,6 +1,7 @@
 #include "core/results/eval_writer.h"
 
 #include "core/eval/episode_columns.h"
+#include "core/eval/mission_bound.h"
 #include "core/eval/summary.h"
 #include "core/io/array.h"
 #include "core/io/attribute.h"
@@ -11,7 +12,8 @@
 namespace uavmarl {
 namespace {
 
-h5::Table episodes_table(const std::vector<EpisodeMetrics>& episodes, int fleet_size) {
+h5::Table episodes_table(const EvaluationResult& result, int fleet_size) {
+  const std::vector<EpisodeMetrics>& episodes = result.episodes;
   h5::Table table;
   auto& index = table.add_column<int32_t>("episode");
   auto& seed = table.add_column<std::string>("seed");  // full 64 bits, as text
@@ -40,6 +42,14 @@ h5::Table episodes_table(const std::vector<EpisodeMetrics>& episodes, int fleet_
       }
     }
   }
+  if (result.bounds.size() == episodes.size()) {
+    for (const BoundColumn& column : mission_bound_columns()) {
+      auto& values = table.add_column<double>(column.name);
+      for (size_t e = 0; e < episodes.size(); ++e) {
+        values.push_back(column.value(episodes[e], result.bounds[e]));
+      }
+    }
+  }
   return table;
 }
 
@@ -50,7 +60,7 @@ void write_summary(h5::File& file, const EvaluationResult& result, const EvalDes
   h5::write_string_attr(summary, "checkpoint", what.checkpoint);
   h5::write_int_attr(summary, "stochastic", what.stochastic ? 1 : 0);
   h5::write_double_attr(summary, "wall_s", result.wall_s);
-  for (const MetricSummary& s : summarise_episodes(result.episodes, what.fleet_size)) {
+  for (const MetricSummary& s : summarise_evaluation(result, what.fleet_size)) {
     h5::write_double_attr(summary, s.name + "_mean", s.mean);
     h5::write_double_attr(summary, s.name + "_ci95_low", s.ci95_low);
     h5::write_double_attr(summary, s.name + "_ci95_high", s.ci95_high);
@@ -175,7 +185,7 @@ void write_trajectory(h5::File& file, const Trajectory& trajectory) {
 }  // namespace
 
 void write_eval(h5::File& file, const EvaluationResult& result, const EvalDescription& what) {
-  h5::write_table(file, "eval/episodes", episodes_table(result.episodes, what.fleet_size));
+  h5::write_table(file, "eval/episodes", episodes_table(result, what.fleet_size));
   write_summary(file, result, what);
   if (!result.trajectories.empty()) {
     h5::create_group(file, "eval/trajectories");

@@ -38,6 +38,9 @@ BatchEnv::BatchEnv(const EnvConfig& config, std::shared_ptr<const Scenario> scen
   const int e = options.num_envs;
   envs_.reserve(e);
   for (int k = 0; k < e; ++k) envs_.emplace_back(config, scenario_);
+  bounds_.reserve(e);
+  for (int k = 0; k < e; ++k) bounds_.emplace_back(config);
+  finished_bounds_.resize(e);
   const size_t agents = static_cast<size_t>(e) * fleet_size_;
   actions_.assign(agents, 0);
   observations_.assign(agents * obs_size_, 0.0f);
@@ -80,6 +83,7 @@ void BatchEnv::start_episode(int k, uint64_t episode) {
   episode_seed_[k] = evaluation_episode_seed(seed_, static_cast<int>(episode));
   ++serial_[k];
   envs_[k].reset(episode_seed_[k]);
+  bounds_[k].begin(envs_[k]);
   envs_[k].write_observations(obs_block(observations_, k));
 }
 
@@ -109,6 +113,7 @@ void BatchEnv::step_one(int k) {
   const size_t agent0 = static_cast<size_t>(k) * fleet_size_;
   const StepResult result = env.step({actions_.data() + agent0, static_cast<size_t>(fleet_size_)},
                                      {rewards_.data() + agent0, static_cast<size_t>(fleet_size_)});
+  bounds_[k].observe(env);
   terminated_[k] = result.terminated;
   truncated_[k] = result.truncated;
   if (!result.done()) {
@@ -117,6 +122,7 @@ void BatchEnv::step_one(int k) {
   }
   env.write_observations(obs_block(final_observations_, k));
   finished_[k] = env.metrics();
+  finished_bounds_[k] = bounds_[k].bound();
   finished_episode_[k] = episode_[k];
   if (auto_reset_) {
     start_episode(k, episode_[k] + static_cast<uint64_t>(num_envs()));

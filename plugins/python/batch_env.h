@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/env/env.h"
+#include "core/eval/mission_bound.h"
 
 namespace uavmarl::python {
 
@@ -84,6 +85,10 @@ class BatchEnv {
   // The episode environment k ended in the last step (valid when it ended): its metrics
   // and evaluation episode index.
   const EpisodeMetrics& finished_metrics(int k) const { return finished_[k]; }
+  // The mission-length lower bound (core/eval/mission_bound.h) of that finished episode, and
+  // of environment k's running one from the tasks it has created so far.
+  const MissionBound& finished_bound(int k) const { return finished_bounds_[k]; }
+  MissionBound bound(int k) const { return bounds_[k].bound(); }
   uint64_t finished_episode(int k) const { return finished_episode_[k]; }
 
   // Held by every Python call that steps, acts or resets (one_caller.h).
@@ -116,6 +121,8 @@ class BatchEnv {
   std::vector<uint64_t> episode_seed_;
   std::vector<uint64_t> serial_;
   std::vector<EpisodeMetrics> finished_;
+  std::vector<MissionBoundTracker> bounds_;
+  std::vector<MissionBound> finished_bounds_;
   std::vector<uint64_t> finished_episode_;
 };
 

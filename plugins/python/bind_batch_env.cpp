@@ -89,7 +89,8 @@ void load_actions(const py::object& given, BatchEnv& batch) {
 }
 
 // The metrics of an episode as a dict, named as the /eval/episodes columns are.
-py::dict metrics_dict(const EpisodeMetrics& metrics, int fleet_size, uint64_t episode) {
+py::dict metrics_dict(const EpisodeMetrics& metrics, const MissionBound& bound, int fleet_size,
+                      uint64_t episode) {
   py::dict out;
   out["episode"] = episode;
   out["seed"] = metrics.seed;
@@ -106,6 +107,9 @@ py::dict metrics_dict(const EpisodeMetrics& metrics, int fleet_size, uint64_t ep
         out[column.name] = value;
         break;
     }
+  }
+  for (const BoundColumn& column : mission_bound_columns()) {
+    out[column.name] = column.value(metrics, bound);
   }
   return out;
 }
@@ -225,14 +229,15 @@ void bind_batch_env(py::module_& module) {
           "finished_metrics",
           [](const BatchEnv& b, int k) {
             check_env_index(b, k);
-            return metrics_dict(b.finished_metrics(k), b.fleet_size(), b.finished_episode(k));
+            return metrics_dict(b.finished_metrics(k), b.finished_bound(k), b.fleet_size(),
+                                b.finished_episode(k));
           },
           py::arg("k"))
       .def(
           "metrics",
           [](const BatchEnv& b, int k) {
             check_env_index(b, k);
-            return metrics_dict(b.env(k).metrics(), b.fleet_size(), b.episode(k));
+            return metrics_dict(b.env(k).metrics(), b.bound(k), b.fleet_size(), b.episode(k));
           },
           py::arg("k"))
       .def(
