@@ -51,7 +51,9 @@ using dnnl::memory;
 
 // One primitive per product shape, with its memory objects, whose data handles are set
 // per call, its scratchpad and its argument list for the C API's execute (the C++ one
-// builds an unordered_map of the arguments on the heap at every call).
+// builds an unordered_map of the arguments on the heap at every call). oneDNN's execute
+// still builds its own argument map and context inside, about 7 small heap blocks per
+// product that no public API avoids; tests/core/nn/onednn_f32_test.cpp holds them to that.
 struct Product {
   dnnl::matmul primitive;
   memory src, weights, dst, scratchpad;

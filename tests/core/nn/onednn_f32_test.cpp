@@ -2,7 +2,8 @@
 // products agree with a double reference within fp32's rounding for every transposition
 // and with operands that are blocks of larger matrices (a leading dimension past their
 // rows); a layer routes batches of more than 16 columns to it and keeps acting batches on
-// our kernel; and a network gives the same bits on any thread and thread count.
+// our kernel; a network gives the same bits on any thread and thread count; and a training
+// pass allocates only inside oneDNN, as much every time.
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -16,6 +17,7 @@
 #include "core/nn/mlp.h"
 #include "core/nn/precision.h"
 #include "tests/core/nn/gradient_check.h"
+#include "tests/support/allocation_counter.h"
 
 namespace uavmarl::nn {
 namespace {
@@ -121,6 +123,40 @@ TEST(OnednnF32Mlp, SameBitsOnAnyThreadAndThreadCount) {
   arena.execute([&] { tbb::parallel_for(0, 4, [&](int r) { got[r] = pass(*nets[r], 128); }); });
   for (int r = 0; r < 4; ++r) {
     for (std::size_t i = 0; i < want.size(); ++i) EXPECT_TRUE(same_bits(got[r][i], want[i])) << r;
+  }
+}
+
+// Heap allocations (operator new on this thread, allocation_counter.h) of one training pass
+// of the paper's actor once every shape's primitive exists. Our fp32 kernel makes none.
+// oneDNN 2.6's execute builds its argument map and execution context on the heap for each
+// product, through any of its public APIs (the C one included): a handful of small blocks
+// per product that the allocator's per-thread cache serves, the same number every pass.
+// The pass holds 11 products (4 forward, 4 dW, 3 dX).
+long allocations_per_pass(Precision precision) {
+  Net net(precision, 14);
+  const Matrix<float> obs = random_float(48, 128, 12), g = random_float(5, 128, 13);
+  const auto step = [&] {
+    net.params.zero_grad();
+    net.mlp.forward(obs);
+    net.mlp.backward(g);
+  };
+  step();  // creates the primitives and sizes the buffers
+  long first = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    test::AllocationCounter counter;
+    step();
+    if (pass == 0) first = counter.count();
+    EXPECT_EQ(counter.count(), first) << precision_name(precision) << ": pass " << pass;
+  }
+  return first;
+}
+
+TEST(OnednnF32Mlp, TrainingPassesAllocateOnlyInsideOnednnAndAsMuchEachTime) {
+  constexpr long kProducts = 11;
+  EXPECT_EQ(allocations_per_pass(Precision::kF32), 0);
+  EXPECT_LE(allocations_per_pass(Precision::kF32Onednn), 8 * kProducts);
+  if (detected_cpu_features().bf16_usable()) {
+    EXPECT_LE(allocations_per_pass(Precision::kBf16), 8 * kProducts);
   }
 }
 
