@@ -25,10 +25,10 @@ bool tools_required();
 }  // namespace uavmarl::test
 
 // Skips the test (fails it under UAVMARL_REQUIRE_TOOLS=1) unless the tools are here.
-#define UAVMARL_REQUIRE_TOOLS(...)                                       \
-  do {                                                                   \
-    if (const auto why = ::uavmarl::test::missing_tools(__VA_ARGS__)) {  \
-      if (::uavmarl::test::tools_required()) FAIL() << *why;            \
+#define UAVMARL_REQUIRE_TOOLS(...)                                        \
+  do {                                                                    \
+    if (const auto why = ::uavmarl::test::missing_tools(__VA_ARGS__)) {   \
+      if (::uavmarl::test::tools_required()) FAIL() << *why;              \
       GTEST_SKIP() << *why << " (UAVMARL_REQUIRE_TOOLS=1 fails instead)"; \
-    }                                                                    \
+    }                                                                     \
   } while (false)

@@ -26,9 +26,9 @@ TEST(Summary, SuccessTakesWilsonsInterval) {
     int k, n;
     double low, high;
   };
-  for (const Case c : {Case{0, 10, 0.0, 0.2775}, Case{5, 10, 0.2366, 0.7634},
-                       Case{10, 10, 0.7225, 1.0}, Case{1, 1, 0.2065, 1.0},
-                       Case{0, 1, 0.0, 0.7935}, Case{199, 200, 0.9722, 0.9991}}) {
+  for (const Case c :
+       {Case{0, 10, 0.0, 0.2775}, Case{5, 10, 0.2366, 0.7634}, Case{10, 10, 0.7225, 1.0},
+        Case{1, 1, 0.2065, 1.0}, Case{0, 1, 0.0, 0.7935}, Case{199, 200, 0.9722, 0.9991}}) {
     const MetricSummary s = summarise("success", successes(c.k, c.n), MetricRange::kZeroOrOne);
     EXPECT_NEAR(s.mean, static_cast<double>(c.k) / c.n, 1e-12);
     EXPECT_NEAR(s.ci95_low, c.low, 5e-5) << c.k << "/" << c.n;
@@ -107,8 +107,8 @@ TEST(Summary, EpisodeColumnsDeclareTheirRanges) {
   for (const char* flag : {"success", "terminated", "truncated"}) {
     EXPECT_EQ(range_of(flag), MetricRange::kZeroOrOne) << flag;
   }
-  for (const char* rate : {"on_time_rate", "on_time_rate_critical", "on_time_rate_urgent",
-                           "on_time_rate_standard"}) {
+  for (const char* rate :
+       {"on_time_rate", "on_time_rate_critical", "on_time_rate_urgent", "on_time_rate_standard"}) {
     EXPECT_EQ(range_of(rate), MetricRange::kUnitInterval) << rate;
   }
   for (const char* count : {"deaths", "delivered", "mission_time_s", "mean_latency_steps",

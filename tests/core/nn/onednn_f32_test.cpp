@@ -52,9 +52,8 @@ TEST(OnednnF32Gemm, EveryTranspositionAndStrideWithinFp32Rounding) {
         const Matrix<double> opa = ta ? Matrix<double>(ad.transpose()) : ad;
         const Matrix<double> opb = tb ? Matrix<double>(bd.transpose()) : bd;
         const Matrix<double> want = c0.topRows(s.m).cast<double>() + opa * opb;
-        const Matrix<double> bound =
-            fp32_bound(s.k) * (c0.topRows(s.m).cast<double>().cwiseAbs() +
-                               opa.cwiseAbs() * opb.cwiseAbs());
+        const Matrix<double> bound = fp32_bound(s.k) * (c0.topRows(s.m).cast<double>().cwiseAbs() +
+                                                        opa.cwiseAbs() * opb.cwiseAbs());
         Matrix<float> c = c0;
         add_product<float>(a, op_a, b, op_b, c.topRows(s.m), Precision::kF32Onednn);
         const Matrix<double> error = (c.topRows(s.m).cast<double>() - want).cwiseAbs();

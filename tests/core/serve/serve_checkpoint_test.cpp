@@ -46,7 +46,8 @@ const Trained kTrained[] = {
     {"ppo_lstm",
      "train " + test::kTinyWorld +
          " --algo ppo-lstm --ppo_lstm.hidden 16 --ppo_lstm.cell_size 8 "
-         "--ppo_lstm.train_batch_size 200 --ppo_lstm.minibatch_size 100 --train.workers 1 --train.envs_per_worker 2 "
+         "--ppo_lstm.train_batch_size 200 --ppo_lstm.minibatch_size 100 --train.workers 1 "
+         "--train.envs_per_worker 2 "
          "--train.env_steps 400 --episodes 1 --quiet --out t.h5",
      test::kTinyWorld},
     {"mappo", tiny("mappo", "mappo") + " --mappo.train_batch_size 200 --mappo.minibatch_size 100",
@@ -85,9 +86,9 @@ class ServeCheckpoint : public ::testing::TestWithParam<Trained> {
 };
 
 TEST_P(ServeCheckpoint, LiveSimulationStepsWithTheTrainedPolicy) {
-  test::BackgroundRun run("serve --checkpoint t.h5 " + GetParam().world +
-                              " --port 0 --serve.steps_per_second 200",
-                          dir_.path());
+  test::BackgroundRun run(
+      "serve --checkpoint t.h5 " + GetParam().world + " --port 0 --serve.steps_per_second 200",
+      dir_.path());
   int port = 0;
   ASSERT_TRUE(run.wait_until(
       [&] { return (port = bound_port(read_text(dir_.file("background.log")))) > 0; },
