@@ -180,9 +180,8 @@ int run_bench(const Args& args) {
         "ours or oneDNN's)\n"
         "  precisions: %s (nn.precision resolves to %s; cpu_isa %s, oneDNN %s)\n",
         format_hidden_sizes(options.hidden).c_str(), options.minibatch, all_threads,
-        options.repeats, precisions.c_str(),
-        nn::precision_name(nn::precision_from(parsed.config)), cpu.isa().c_str(),
-        nn::onednn_version().c_str());
+        options.repeats, precisions.c_str(), nn::precision_name(nn::precision_from(parsed.config)),
+        cpu.isa().c_str(), nn::onednn_version().c_str());
     rows = bench_nn(options);
   }
   print_rows(rows);

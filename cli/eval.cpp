@@ -56,8 +56,7 @@ int run_eval(const Args& args) {
   std::printf("%s: %d episodes, N = %d UAVs, arrival rate %g, seed %d, %s (%.2f s on %d threads)\n",
               result.policy.c_str(), episodes, env.fleet_size, env.arrival_rate, run.seed,
               result.scenario_origin.c_str(), result.eval.wall_s, job.threads);
-  std::fputs(format_eval_table(summarise_evaluation(result.eval, env.fleet_size)).c_str(),
-             stdout);
+  std::fputs(format_eval_table(summarise_evaluation(result.eval, env.fleet_size)).c_str(), stdout);
   std::printf("results: %s\n", result.out_path.c_str());
   return kExitOk;
 }

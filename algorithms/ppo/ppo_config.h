@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "core/nn/hidden_sizes.h"
 #include "core/config/config.h"
 #include "core/config/schema.h"
+#include "core/nn/hidden_sizes.h"
 #include "core/train/train_keys.h"
 
 namespace uavmarl {

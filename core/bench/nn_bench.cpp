@@ -45,9 +45,12 @@ enum class Kernel { kOursF32, kOnednnF32, kBf16 };
 
 Kernel kernel_of(Precision p) {
   switch (p) {
-    case Precision::kBf16: return Kernel::kBf16;
-    case Precision::kF32Onednn: return Kernel::kOnednnF32;
-    case Precision::kF32: break;
+    case Precision::kBf16:
+      return Kernel::kBf16;
+    case Precision::kF32Onednn:
+      return Kernel::kOnednnF32;
+    case Precision::kF32:
+      break;
   }
   return Kernel::kOursF32;
 }
@@ -60,9 +63,15 @@ struct KernelProduct {
                   const nn::Matrix<float>& b, const Bf16B& b16, nn::Op op_b,
                   nn::Matrix<float>& c) const {
     switch (kernel) {
-      case Kernel::kOursF32: nn::add_product<float>(a, op_a, b, op_b, c); break;
-      case Kernel::kOnednnF32: nn::add_product_onednn_f32(a, op_a, b, op_b, c); break;
-      case Kernel::kBf16: nn::add_product_bf16(a16, op_a, b16, op_b, c); break;
+      case Kernel::kOursF32:
+        nn::add_product<float>(a, op_a, b, op_b, c);
+        break;
+      case Kernel::kOnednnF32:
+        nn::add_product_onednn_f32(a, op_a, b, op_b, c);
+        break;
+      case Kernel::kBf16:
+        nn::add_product_bf16(a16, op_a, b16, op_b, c);
+        break;
     }
   }
 };
@@ -240,8 +249,8 @@ struct PrecisionBench {
     fill_statistics(ceiling_row, ours.ceiling);
     BenchRow gflops_row{"nn", "matmul_512x256" + suffix, 8, 1, 0, 0, 0, 0, "GFLOP/s", 0};
     fill_statistics(gflops_row, ours.gflops);
-    BenchRow library_ceiling{"nn", "matmul_ceiling_onednn" + suffix, 8, 1, 0, 0, 0, 0,
-                             "samples/s", 0};
+    BenchRow library_ceiling{"nn", "matmul_ceiling_onednn" + suffix, 8, 1, 0, 0, 0, 0, "samples/s",
+                             0};
     BenchRow library_gflops{"nn", "matmul_512x256_onednn" + suffix, 8, 1, 0, 0, 0, 0, "GFLOP/s", 0};
     double best_ceiling = ceiling_row.median, best_gflops = gflops_row.median;
     if (library) {

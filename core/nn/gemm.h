@@ -121,7 +121,7 @@ void set_product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, Ma
 
 // C += op(A) op(B) in fp32 by oneDNN's matmul, single-threaded like the bf16 products: the
 // library product that bench nn measures add_product<float> against.
-void add_product_onednn_f32(const ConstMatrixRef<float>& a, Op op_a,
-                            const ConstMatrixRef<float>& b, Op op_b, MatrixRef<float> c);
+void add_product_onednn_f32(const ConstMatrixRef<float>& a, Op op_a, const ConstMatrixRef<float>& b,
+                            Op op_b, MatrixRef<float> c);
 
 }  // namespace uavmarl::nn

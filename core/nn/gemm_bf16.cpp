@@ -85,8 +85,9 @@ class ThreadContext {
 
   Product& product(Index m, Index n, Index k, bool ta, bool tb, Index ldc, bool accumulate,
                    const Operands& operands) {
-    const ShapeKey key{m,          n, k, ta, tb, ldc, accumulate, static_cast<int>(operands.type),
-                       operands.lda, operands.ldb};
+    const ShapeKey key{
+        m,           n, k, ta, tb, ldc, accumulate, static_cast<int>(operands.type), operands.lda,
+        operands.ldb};
     auto found = products_.find(key);
     if (found != products_.end()) return *found->second;
     return *products_.emplace(key, create(m, n, k, ta, tb, ldc, accumulate, operands))
@@ -234,10 +235,10 @@ void product_bf16(const Bf16View& a, Op op_a, const Bf16View& b, Op op_b, Matrix
 
 }  // namespace
 
-void add_product_onednn_f32(const ConstMatrixRef<float>& a, Op op_a,
-                            const ConstMatrixRef<float>& b, Op op_b, MatrixRef<float> c) {
-  const auto [m, n, k] = product_shape(a.rows(), a.cols(), op_a, b.rows(), b.cols(), op_b,
-                                       c.rows(), c.cols(), "oneDNN f32 product");
+void add_product_onednn_f32(const ConstMatrixRef<float>& a, Op op_a, const ConstMatrixRef<float>& b,
+                            Op op_b, MatrixRef<float> c) {
+  const auto [m, n, k] = product_shape(a.rows(), a.cols(), op_a, b.rows(), b.cols(), op_b, c.rows(),
+                                       c.cols(), "oneDNN f32 product");
   product_onednn(a.data(), b.data(), m, n, k, op_a, op_b, c, true,
                  {memory::data_type::f32, a.outerStride(), b.outerStride()});
 }

@@ -50,9 +50,12 @@ CpuFeatures detect() {
 
 const char* precision_name(Precision precision) {
   switch (precision) {
-    case Precision::kBf16: return "bf16";
-    case Precision::kF32Onednn: return "f32_onednn";
-    case Precision::kF32: break;
+    case Precision::kBf16:
+      return "bf16";
+    case Precision::kF32Onednn:
+      return "f32_onednn";
+    case Precision::kF32:
+      break;
   }
   return "f32";
 }
@@ -80,12 +83,14 @@ Precision resolve_precision(std::string_view requested, const CpuFeatures& featu
   if (features.bf16_usable()) return Precision::kBf16;
   std::string why = "this CPU has neither avx512_bf16 nor a usable AMX unit";
   if (features.amx_tile && features.amx_bf16) {
-    why = "this CPU has AMX but the operating system did not grant its tile data, and it "
-          "lacks avx512_bf16";
+    why =
+        "this CPU has AMX but the operating system did not grant its tile data, and it "
+        "lacks avx512_bf16";
   }
-  throw UsageError("nn.precision = bf16 needs bf16 dot products (avx512_bf16, as on AMD Zen 4 "
-                   "or Intel Cooper Lake, or Intel AMX); " + why + " (it has " + features.isa() +
-                   "); use nn.precision = auto or f32");
+  throw UsageError(
+      "nn.precision = bf16 needs bf16 dot products (avx512_bf16, as on AMD Zen 4 "
+      "or Intel Cooper Lake, or Intel AMX); " +
+      why + " (it has " + features.isa() + "); use nn.precision = auto or f32");
 }
 
 std::string onednn_version() {

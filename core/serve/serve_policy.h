@@ -15,7 +15,8 @@ namespace uavmarl {
 
 struct ServePolicy {
   std::string name;                              // the algorithm or heuristic
-  std::shared_ptr<LoadedCheckpoint> checkpoint;  // every policy of MAKE holds it; null for heuristics
+  std::shared_ptr<LoadedCheckpoint>
+      checkpoint;  // every policy of MAKE holds it; null for heuristics
   PolicyFactory make;
 };
 

@@ -45,7 +45,8 @@ void check_observation_keys(const std::string& path, const config::Config& store
 class CheckpointPolicy final : public Policy {
  public:
   CheckpointPolicy(std::shared_ptr<const LoadedCheckpoint> checkpoint, bool stochastic)
-      : checkpoint_(std::move(checkpoint)), policy_(checkpoint_->trained->make_policy(stochastic)) {}
+      : checkpoint_(std::move(checkpoint)),
+        policy_(checkpoint_->trained->make_policy(stochastic)) {}
   void begin_episode(const Env& env, uint64_t episode_seed) override {
     policy_->begin_episode(env, episode_seed);
   }

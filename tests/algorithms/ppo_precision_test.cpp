@@ -1,6 +1,7 @@
 // nn.precision = auto and bf16 by the CPU, through ppo on the tiny world: where the CPU
 // lacks bf16 dot products (avx512_bf16 or AMX), bf16 is refused with exit code 2 and auto
-// falls back to f32; where it has them, auto is bf16. What every learner does in bf16 is tested in bf16_algorithms_test.cpp.
+// falls back to f32; where it has them, auto is bf16. What every learner does in bf16 is tested in
+// bf16_algorithms_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -133,8 +133,8 @@ TEST_F(OsmScenario, PbfConvertedByOsmiumGivesTheSameRows) {
   EXPECT_EQ(body(from_pbf), body(from_xml));
 
   // osmium-tool can also write lz4 blocks, which libosmium reads when built with lz4.
-  ASSERT_EQ(run_shell("cd '" + dir_.path() +
-                      "' && " + osmium + " cat city.osm -o lz4.osm.pbf -f pbf,pbf_compression=lz4 2>&1")
+  ASSERT_EQ(run_shell("cd '" + dir_.path() + "' && " + osmium +
+                      " cat city.osm -o lz4.osm.pbf -f pbf,pbf_compression=lz4 2>&1")
                 .exit_code,
             0);
   const auto lz4 = import("--overwrite", "lz4.osm.pbf");

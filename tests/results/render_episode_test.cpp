@@ -34,8 +34,9 @@ long frame_count(const std::string& path) {
   const std::string count =
       path.ends_with(".gif") ? "/usr/bin/python3 -c \"from PIL import Image; print(Image.open('" +
                                    path + "').n_frames)\""
-                             : test::program("ffprobe") + " -v error -count_frames -select_streams v:0 -show_entries "
-                               "stream=nb_read_frames -of csv=p=0 '" +
+                             : test::program("ffprobe") +
+                                   " -v error -count_frames -select_streams v:0 -show_entries "
+                                   "stream=nb_read_frames -of csv=p=0 '" +
                                    path + "'";
   const auto r = test::run_shell(count + " 2>&1");
   if (r.exit_code != 0) return -1;
@@ -43,7 +44,6 @@ long frame_count(const std::string& path) {
   const long frames = std::strtol(r.output.c_str(), &end, 10);
   return end != r.output.c_str() ? frames : -1;
 }
-
 
 // The frames drawn for an episode of STEPS steps: states 0, EVERY, 2 EVERY ... and STEPS.
 long expected_frames(int64_t steps, int64_t every) {

@@ -117,7 +117,7 @@ TEST(Bf16Passes, ActivationBackwardMatchesTheUnfusedPasses) {
 }
 
 #define SKIP_WITHOUT_BF16()                                                                        \
-  if (!detected_cpu_features().bf16_usable()) {                                                     \
+  if (!detected_cpu_features().bf16_usable()) {                                                    \
     GTEST_SKIP() << "this CPU cannot run bf16 products (" << detected_cpu_features().isa() << ")"; \
   }
 

@@ -19,7 +19,7 @@ namespace {
 constexpr double kUnitRoundoff = 1.0 / 256;  // bf16's 2^-8
 
 #define SKIP_WITHOUT_BF16()                                                                        \
-  if (!detected_cpu_features().bf16_usable()) {                                                     \
+  if (!detected_cpu_features().bf16_usable()) {                                                    \
     GTEST_SKIP() << "this CPU cannot run bf16 products (" << detected_cpu_features().isa() << ")"; \
   }
 

@@ -1,6 +1,6 @@
-// nn.precision: resolving it on CPUs with and without bf16 dot products (features injected, so these run
-// on every machine), bf16 rounding, and the bf16 products and layers against fp32 (skipped
-// where the CPU cannot run bf16).
+// nn.precision: resolving it on CPUs with and without bf16 dot products (features injected, so
+// these run on every machine), bf16 rounding, and the bf16 products and layers against fp32
+// (skipped where the CPU cannot run bf16).
 //
 // Tolerances come from bf16's 8-bit significand: rounding to nearest makes each operand's
 // relative error at most u = 2^-8. A product of two rounded operands is then off by at
@@ -108,7 +108,7 @@ TEST(Bf16Matrix, RoundsToNearestEven) {
 }
 
 #define SKIP_WITHOUT_BF16()                                                                        \
-  if (!detected_cpu_features().bf16_usable()) {                                                     \
+  if (!detected_cpu_features().bf16_usable()) {                                                    \
     GTEST_SKIP() << "this CPU cannot run bf16 products (" << detected_cpu_features().isa() << ")"; \
   }
 
