@@ -24,7 +24,14 @@ while [ $# -gt 0 ]; do
   shift
 done
 [ "$(id -u)" -eq 0 ] || { echo "fresh-debian.sh: needs root (mmdebstrap, mount, chroot)" >&2; exit 2; }
+# The root is made new and removed at the end (unless --keep): never a folder that holds
+# anything already.
+if [ -n "$root" ] && [ -e "$root" ] && [ -n "$(ls -A "$root" 2>/dev/null)" ]; then
+  echo "fresh-debian.sh: --root $root exists and is not empty; give a new or empty folder" >&2
+  exit 2
+fi
 [ -n "$root" ] || root=$(mktemp -d /var/tmp/uavmarl-fresh.XXXXXX)
+mkdir -p "$root"
 
 elapsed() { printf '%s: %d s\n' "$1" "$(($(date +%s) - $2))"; }
 
@@ -45,7 +52,6 @@ for file in /etc/apt/sources.list /etc/apt/sources.list.d/*.list /etc/apt/source
   [ -f "$file" ] && grep -qv '^\s*\(#\|$\)' "$file" && mirrors+=("$file")
 done
 start=$(date +%s)
-rm -rf "$root"
 mmdebstrap --quiet --variant=apt bookworm "$root" "${mirrors[@]}"
 elapsed "mmdebstrap --variant=apt bookworm" "$start"
 
