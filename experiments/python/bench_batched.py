@@ -58,7 +58,9 @@ def bench_env_median(args, out_dir):
                          f"{done.stdout}{done.stderr}")
     with h5py.File(out, "r") as f:
         rows = f["bench"][:]
-    match = rows[(rows["fleet_size"] == args.fleet) & (rows["threads"] == 1)]
+    # The throughput row; the phase rows of the same N and threads follow it.
+    match = rows[(rows["name"] == b"env_step_with_obs") & (rows["fleet_size"] == args.fleet) &
+                 (rows["threads"] == 1)]
     if len(match) != 1:
         raise SystemExit(f"bench_batched: bench env measured no N = {args.fleet} on one thread "
                          f"(it measures N = {sorted(set(rows['fleet_size'].tolist()))})")
