@@ -36,6 +36,9 @@ ALLOWED = [
 
 def main():
     log = open(sys.argv[1]).read() if len(sys.argv) > 1 else sys.stdin.read()
+    if not re.search(r"^\d+% tests passed, \d+ tests failed out of \d+", log, re.M):
+        print("check_skips: the log holds no ctest summary: the tests did not run")
+        return 1
     skipped = re.findall(r"^\s*\d+\s+-\s+(\S+).*\(Skipped\)\s*$", log, re.M)
     bad = []
     for name in skipped:
