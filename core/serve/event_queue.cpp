@@ -3,7 +3,10 @@
 namespace uavmarl {
 
 bool EventQueue::push(std::shared_ptr<const std::string> event) {
-  if (!events_.empty() && (events_.size() >= max_events_ || bytes_ + event->size() > max_bytes_)) {
+  // Behind the front event, which may be in flight: what still waits.
+  const std::size_t waiting = events_.empty() ? 0 : events_.size() - 1;
+  const std::size_t waiting_bytes = events_.empty() ? 0 : bytes_ - events_.front()->size();
+  if (waiting > 0 && (waiting >= max_events_ || waiting_bytes + event->size() > max_bytes_)) {
     return false;
   }
   bytes_ += event->size();

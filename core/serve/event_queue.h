@@ -16,9 +16,12 @@ class EventQueue {
   EventQueue(std::size_t max_events, std::size_t max_bytes)
       : max_events_(max_events), max_bytes_(max_bytes) {}
 
-  // Appends EVENT; false, leaving the queue as it was, when that would pass a limit. An
-  // event larger than max_bytes still goes into an empty queue: a whole state of a large
-  // fleet is one event, and the stream must be able to start.
+  // Appends EVENT; false, leaving the queue as it was, when that would pass a limit. The
+  // limits count the events behind the front one, which may be being written already (the
+  // stream's own header, first of all): an event larger than max_bytes still goes in behind
+  // it when nothing else waits, since a whole state of a large fleet is one event and the
+  // stream must be able to start. So a queue holds at most the event in flight plus
+  // max_bytes, or plus one larger event alone.
   bool push(std::shared_ptr<const std::string> event);
   const std::string& front() const { return *events_.front(); }
   void pop();

@@ -63,7 +63,11 @@ HttpAnswer HttpClient::request(const std::string& method, const std::string& tar
                                const std::map<std::string, std::string>& headers) {
   http::request<http::string_body> req(http::string_to_verb(method), target, 11);
   if (req.method() == http::verb::unknown) req.method_string(method);
-  req.set(http::field::host, impl_->host);
+  // As a browser sends it: the name and the port (RFC 9110 section 7.2), which the
+  // server's same-origin rule compares with the Origin.
+  const bool ipv6 = impl_->host.find(':') != std::string::npos;
+  req.set(http::field::host,
+          (ipv6 ? "[" + impl_->host + "]" : impl_->host) + ":" + std::to_string(impl_->port));
   req.keep_alive(true);
   if (!body.empty() || method == "POST") {
     req.set(http::field::content_type, "application/json");  // HEADERS may name another

@@ -99,13 +99,11 @@ std::optional<std::string> host_problem(const ServedSite& site, std::string_view
   const std::string fix = "; use http://127.0.0.1:" + std::to_string(site.port) +
                           "/ or add the name to serve.allowed_hosts";
   if (!authority || !names_this_server(site, authority->name)) return refused + fix;
-  if (authority->port >= 0 && authority->port != site.port) {
-    return refused + " (it serves port " + std::to_string(site.port) + ")";
-  }
   return std::nullopt;
 }
 
-std::optional<std::string> origin_problem(const ServedSite& site, std::string_view origin) {
+std::optional<std::string> origin_problem(const ServedSite& site, std::string_view origin,
+                                          std::string_view host) {
   origin = trimmed(origin);
   if (origin.empty()) return std::nullopt;
   const std::string refused = "a request from another site (Origin " + quoted_text(origin) +
@@ -115,7 +113,12 @@ std::optional<std::string> origin_problem(const ServedSite& site, std::string_vi
   const auto authority = split_authority(origin.substr(kScheme.size()));
   if (!authority || !names_this_server(site, authority->name)) return refused;
   const int port = authority->port < 0 ? 80 : authority->port;
-  if (port != site.port) return refused;
+  // Same origin as the request: the Host the browser sent it to (through a tunnel, maybe),
+  // or the served port when there is none.
+  const auto requested = split_authority(trimmed(host));
+  if (!requested) return port == site.port ? std::nullopt : std::optional(refused);
+  const int requested_port = requested->port < 0 ? 80 : requested->port;
+  if (requested->name != authority->name || requested_port != port) return refused;
   return std::nullopt;
 }
 

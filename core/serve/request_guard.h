@@ -31,10 +31,16 @@ struct ServedSite {
 std::vector<std::string> host_list(std::string_view comma_separated);
 
 // Why a request with this Host header must be refused (403), or nullopt. HOST empty: the
-// header was absent (an HTTP/1.0 client; every browser sends one).
+// header was absent (an HTTP/1.0 client; every browser sends one). Its port is not checked:
+// an SSH tunnel (ssh -L 9000:127.0.0.1:8080) or a container's port mapping makes the
+// browser send its own local port, and the name alone is what stops DNS rebinding.
 std::optional<std::string> host_problem(const ServedSite& site, std::string_view host);
 // Why a request with this Origin header must be refused (403), or nullopt; empty: absent.
-std::optional<std::string> origin_problem(const ServedSite& site, std::string_view origin);
+// An Origin must be `http://` with a name this server answers to and be the same origin as
+// the request itself: the authority of HOST, the request's Host header (the served port
+// when HOST is absent). A page of another port on the same machine is another site.
+std::optional<std::string> origin_problem(const ServedSite& site, std::string_view origin,
+                                          std::string_view host = "");
 // Whether CONTENT_TYPE is application/json (any case, with parameters such as charset).
 bool is_json_media_type(std::string_view content_type);
 

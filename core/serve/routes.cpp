@@ -75,7 +75,9 @@ Routes::Routes(ServeSession& session, StatePublisher& publisher, std::string tok
 
 HttpResponse Routes::handle(const HttpRequest& request) {
   if (auto problem = host_problem(site_, request.host)) return error_response(403, *problem);
-  if (auto problem = origin_problem(site_, request.origin)) return error_response(403, *problem);
+  if (auto problem = origin_problem(site_, request.origin, request.host)) {
+    return error_response(403, *problem);
+  }
   const std::string path(path_of(request.target));
   const Route* route = find_route(path);
   if (!route) return error_response(404, "no such path '" + path + "'; see core/serve/API.md");

@@ -9,12 +9,13 @@ namespace {
 const ServedSite kLoopback{"127.0.0.1", 8080, {}};
 
 TEST(RequestGuard, HostMustNameThisServer) {
+  // Any port: an SSH tunnel or a container's port mapping sends the browser's local one.
   for (const char* host : {"", "127.0.0.1", "127.0.0.1:8080", "localhost:8080", "LocalHost",
-                           "[::1]:8080", "127.1.2.3:8080"}) {
+                           "[::1]:8080", "127.1.2.3:8080", "localhost:9000", "127.0.0.1:8081"}) {
     EXPECT_FALSE(host_problem(kLoopback, host)) << host;
   }
-  for (const char* host : {"evil.example", "evil.example:8080", "127.0.0.1:8081", "localhost.evil",
-                           "10.0.0.1:8080", "[::1", "127.0.0.1:", "127.0.0.1:x", ":8080"}) {
+  for (const char* host : {"evil.example", "evil.example:8080", "localhost.evil", "10.0.0.1:8080",
+                           "[::1", "127.0.0.1:", "127.0.0.1:x", ":8080"}) {
     EXPECT_TRUE(host_problem(kLoopback, host)) << host;
   }
 }
@@ -34,10 +35,23 @@ TEST(RequestGuard, OriginMustBeThisServersPage) {
   EXPECT_FALSE(origin_problem(kLoopback, ""));
   EXPECT_FALSE(origin_problem(kLoopback, "http://127.0.0.1:8080"));
   EXPECT_FALSE(origin_problem(kLoopback, "http://localhost:8080"));
+  EXPECT_FALSE(origin_problem(kLoopback, "http://localhost:8080", "localhost:8080"));
   for (const char* origin : {"null", "http://evil.example", "http://127.0.0.1:3000",
                              "https://127.0.0.1:8080", "http://127.0.0.1", "file://"}) {
     EXPECT_TRUE(origin_problem(kLoopback, origin)) << origin;
+    EXPECT_TRUE(origin_problem(kLoopback, origin, "127.0.0.1:8080")) << origin;
   }
+}
+
+// Through `ssh -L 9000:127.0.0.1:8080`, the page is http://localhost:9000 and its requests
+// carry Host localhost:9000 and Origin http://localhost:9000: the same origin, accepted.
+// Another page on that machine (another port or name) is still another site.
+TEST(RequestGuard, ATunnelledPageIsItsOwnRequestsOrigin) {
+  EXPECT_FALSE(host_problem(kLoopback, "localhost:9000"));
+  EXPECT_FALSE(origin_problem(kLoopback, "http://localhost:9000", "localhost:9000"));
+  EXPECT_TRUE(origin_problem(kLoopback, "http://localhost:3000", "localhost:9000"));
+  EXPECT_TRUE(origin_problem(kLoopback, "http://127.0.0.1:9000", "localhost:9000"));
+  EXPECT_TRUE(origin_problem(kLoopback, "http://localhost:9000", "localhost:8080"));
 }
 
 TEST(RequestGuard, JsonMediaType) {

@@ -70,9 +70,17 @@ TEST_F(ServeCrossSite, AnotherOriginIsRefused) {
     expect_refused("POST", "/api/requests", kRequest, {{"Origin", origin}}, 403, "Origin");
   }
   EXPECT_EQ(client_.post("/api/requests", kRequest, {{"Origin", own_origin()}}).status, 201);
-  const std::string by_name = "http://localhost:" + std::to_string(server_.port());
-  EXPECT_EQ(client_.post("/api/control", R"({"action": "pause"})", {{"Origin", by_name}}).status,
+  // The page loaded as http://localhost:PORT sends that name in Host and Origin alike.
+  const std::string port = std::to_string(server_.port());
+  EXPECT_EQ(client_
+                .post("/api/control", R"({"action": "pause"})",
+                      {{"Origin", "http://localhost:" + port}, {"Host", "localhost:" + port}})
+                .status,
             200);
+  // A page of that name served elsewhere is another site, whatever Host it sends.
+  expect_refused("POST", "/api/requests", kRequest,
+                 {{"Origin", "http://localhost:" + port}, {"Host", "127.0.0.1:" + port}}, 403,
+                 "Origin");
 }
 
 TEST_F(ServeCrossSite, AHostOfAnotherNameIsRefusedEvenForGets) {
@@ -80,7 +88,6 @@ TEST_F(ServeCrossSite, AHostOfAnotherNameIsRefusedEvenForGets) {
   for (const std::string path : {"/api/state", "/", "/api/replay"}) {
     expect_refused("GET", path, "", {{"Host", "rebind.evil.example:" + port}}, 403, "Host");
   }
-  expect_refused("GET", "/api/state", "", {{"Host", "127.0.0.1:1"}}, 403, "Host");
   HttpClient stream("127.0.0.1", server_.port());  // a stream would never end: read raw
   stream.send_raw("GET /api/events HTTP/1.1\r\nHost: rebind.evil.example:" + port + "\r\n\r\n");
   const std::string answer = stream.read_until_closed(std::chrono::seconds(3));
