@@ -12,17 +12,24 @@
 # cannot reach the archive for a whole new system; tests/setup/setup_packages_test.py is
 # what CI checks instead.
 set -euo pipefail
-cd "$(dirname "$0")/.."
 keep=false
 root=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --keep) keep=true ;;
-    --root) root="$2"; shift ;;
+    --root)
+      [ $# -ge 2 ] || { echo "fresh-debian.sh: --root needs a folder" >&2; exit 2; }
+      # Absolute before the cd below, so that a relative one does not land in the tree.
+      root=$(realpath -m "$2")
+      shift ;;
     *) echo "fresh-debian.sh: unknown option '$1' (allowed: --keep, --root DIR)" >&2; exit 2 ;;
   esac
   shift
 done
+cd "$(dirname "$0")/.."
+case "$root/" in
+  "$PWD"/*) echo "fresh-debian.sh: --root $root is inside the repository; give one outside it" >&2; exit 2 ;;
+esac
 [ "$(id -u)" -eq 0 ] || { echo "fresh-debian.sh: needs root (mmdebstrap, mount, chroot)" >&2; exit 2; }
 # The root is made new and removed at the end (unless --keep): never a folder that holds
 # anything already.
