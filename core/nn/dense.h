@@ -97,7 +97,7 @@ class Dense {
   Activation activation_;
   bool needs_input_grad_;
   Precision precision_;
-  bool bf16_pass_ = false;  // the last forward() ran in bf16: backward() does too
+  bool bf16_pass_ = false;                    // the last forward() ran in bf16: backward() does too
   Precision f32_products_ = Precision::kF32;  // its fp32 kernel otherwise (gemm.h f32_kernel)
   bool bf16_output_ = false;
   Bf16Matrix weight_bf16_, input_bf16_, grad_bf16_, output_bf16_, padded_input_bf16_;

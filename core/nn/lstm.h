@@ -111,9 +111,9 @@ class Lstm {
   Parameter<S>* b_;
   bool needs_input_grad_;
   Precision precision_;
-  bool bf16_pass_ = false;       // the last forward() ran its chunk-wide product in bf16
+  bool bf16_pass_ = false;  // the last forward() ran its chunk-wide product in bf16
   Precision f32_products_ = Precision::kF32;  // its fp32 kernel otherwise (gemm.h f32_kernel)
-  bool recurrent_bf16_ = false;  // ... and its per-step recurrent products
+  bool recurrent_bf16_ = false;               // ... and its per-step recurrent products
   Bf16Matrix w_ih_bf16_, input_bf16_, gates_grad_bf16_, prev_h_bf16_;
   Bf16Matrix w_hh_bf16_, step_bf16_;  // step_bf16_: one step's h_{t-1}, or its dgates
   Index steps_ = 0;

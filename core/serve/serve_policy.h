@@ -14,9 +14,9 @@
 namespace uavmarl {
 
 struct ServePolicy {
-  std::string name;                              // the algorithm or heuristic
-  std::shared_ptr<LoadedCheckpoint>
-      checkpoint;  // every policy of MAKE holds it; null for heuristics
+  std::string name;  // the algorithm or heuristic
+  // The loaded checkpoint, which every policy of MAKE holds; null for heuristics.
+  std::shared_ptr<LoadedCheckpoint> checkpoint;
   PolicyFactory make;
 };
 

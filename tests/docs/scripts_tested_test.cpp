@@ -1,27 +1,21 @@
 // Every Python script under experiments/ and results/ (a file a user runs: it has a
 // `__main__` block; a module such as results/result_file.py is run through the scripts that
-// import it) is run by some test: each one's file name appears in a file under tests/. A script that parses another command's output, or
-// reads a result file, breaks silently when that output changes unless a test runs it
-// (experiments/python/bench_batched.py once did).
+// import it) is run by some test: each one's file name appears in a file under tests/. A script
+// that parses another command's output, or reads a result file, breaks silently when that output
+// changes unless a test runs it (experiments/python/bench_batched.py once did).
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <vector>
+
+#include "tests/docs/markdown.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kRoot = UAVMARL_SOURCE_DIR;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using uavmarl::test::read_text;
 
 TEST(ScriptsTested, EveryScriptIsNamedByATest) {
   std::string tests;
