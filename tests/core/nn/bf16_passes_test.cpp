@@ -18,9 +18,7 @@
 namespace uavmarl::nn {
 namespace {
 
-Matrix<float> random_float(Index rows, Index cols, std::uint64_t seed, double scale = 1.0) {
-  return testing::random_matrix(rows, cols, seed, scale).cast<float>();
-}
+using testing::random_float;
 
 bool same_bits(const Bf16Matrix& a, const Bf16Matrix& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&

@@ -59,4 +59,9 @@ inline MatrixD random_matrix(Index rows, Index cols, std::uint64_t seed, double 
   return m * scale;
 }
 
+// The same, rounded to float: the inputs of the float layers' tests.
+inline Matrix<float> random_float(Index rows, Index cols, std::uint64_t seed, double scale = 1.0) {
+  return random_matrix(rows, cols, seed, scale).cast<float>();
+}
+
 }  // namespace uavmarl::nn::testing

@@ -27,9 +27,7 @@ constexpr double kUnitRoundoff = 1.0 / 256;  // bf16's 2^-8
 // time-major, the last sequence padded after 7 steps.
 constexpr Index kInput = 64, kHidden = 32, kSteps = 20, kSequences = 13;
 
-Matrix<float> random_float(Index rows, Index cols, std::uint64_t seed) {
-  return testing::random_matrix(rows, cols, seed).cast<float>();
-}
+using testing::random_float;
 
 struct Layer {
   ParameterSet<float> params;

@@ -17,14 +17,13 @@
 #include "core/nn/mlp.h"
 #include "core/nn/precision.h"
 #include "tests/core/nn/gradient_check.h"
+#include "tests/core/nn/paper_actor.h"
 #include "tests/support/allocation_counter.h"
 
 namespace uavmarl::nn {
 namespace {
 
-Matrix<float> random_float(Index rows, Index cols, std::uint64_t seed) {
-  return testing::random_matrix(rows, cols, seed).cast<float>();
-}
+using testing::random_float;
 
 // fp32 accumulation over k terms: |C - C_exact| <= k 2^-24 (|A| |B|) plus the rounding of
 // each term, bounded here by (k + 2) 2^-24.
@@ -66,15 +65,7 @@ TEST(OnednnF32Gemm, EveryTranspositionAndStrideWithinFp32Rounding) {
   }
 }
 
-struct Net {
-  ParameterSet<float> params;
-  Mlp<float> mlp;
-  Net(Precision p, std::uint64_t seed)
-      : mlp(params, "actor", MlpSpec::tanh_net(48, {512, 256, 128}, 5, p)) {
-    Rng rng(seed);
-    mlp.init_normc(rng, 1.0f, 0.01f);
-  }
-};
+using Net = testing::PaperActor;
 
 // Forward and backward of the paper's actor on BATCH columns; the output, then every grad.
 std::vector<Matrix<float>> pass(Net& net, Index batch) {

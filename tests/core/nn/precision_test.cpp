@@ -21,6 +21,7 @@
 #include "core/nn/mlp.h"
 #include "core/nn/precision.h"
 #include "tests/core/nn/gradient_check.h"
+#include "tests/core/nn/paper_actor.h"
 
 namespace uavmarl::nn {
 namespace {
@@ -112,9 +113,7 @@ TEST(Bf16Matrix, RoundsToNearestEven) {
     GTEST_SKIP() << "this CPU cannot run bf16 products (" << detected_cpu_features().isa() << ")"; \
   }
 
-Matrix<float> random_float(Index rows, Index cols, std::uint64_t seed) {
-  return testing::random_matrix(rows, cols, seed).cast<float>();
-}
+using testing::random_float;
 
 // |C_bf16 - C| <= kBf16Bound (|A| |B|) for every transposition, with C a block of a larger
 // matrix (leading dimension > rows) and C0 != 0 (the product accumulates).
@@ -192,15 +191,7 @@ TEST(Bf16Dense, ForwardAndBackwardWithinTheRoundingBound) {
   }
 }
 
-struct Net {
-  ParameterSet<float> params;
-  Mlp<float> mlp;
-  Net(Precision p, std::uint64_t seed)
-      : mlp(params, "actor", MlpSpec::tanh_net(48, {512, 256, 128}, 5, p)) {
-    Rng rng(seed);
-    mlp.init_normc(rng, 1.0f, 0.01f);
-  }
-};
+using Net = testing::PaperActor;
 
 double relative(const Matrix<float>& got, const Matrix<float>& want) {
   return (got - want).norm() / want.norm();
