@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/core/serve/recorded_replay.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
@@ -21,18 +22,7 @@ test::CommandResult replay(const std::string& file, const std::string& dir) {
                          "' serve --replay " + file + " --port 0 2>&1");
 }
 
-// One evaluation with two recorded greedy episodes, written once for the suite.
-const std::string& recorded_file() {
-  static ScratchDir* dir = new ScratchDir;
-  static const std::string path = [] {
-    const auto r = run_uavmarl(
-        "eval --policy greedy --episodes 3 --record 2 --fleet 4 --seed 5 --out rec.h5 --quiet",
-        dir->path());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir->file("rec.h5");
-  }();
-  return path;
-}
+using test::recorded_file;
 
 struct Damage {
   const char* name;

@@ -16,6 +16,7 @@
 #include "core/serve/http_client.h"
 #include "core/serve/replay_session.h"
 #include "core/serve/serve_keys.h"
+#include "tests/core/serve/recorded_replay.h"
 #include "tests/core/serve/test_server.h"
 #include "tests/support/run_command.h"
 
@@ -32,18 +33,7 @@ config::Schema replay_schema() {
   return schema;
 }
 
-// One evaluation with two recorded greedy episodes, written once for the suite.
-const std::string& recorded_file() {
-  static ScratchDir* dir = new ScratchDir;
-  static const std::string path = [] {
-    const auto r = run_uavmarl(
-        "eval --policy greedy --episodes 3 --record 2 --fleet 4 --seed 5 --out rec.h5 --quiet",
-        dir->path());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir->file("rec.h5");
-  }();
-  return path;
-}
+using test::recorded_file;
 
 std::vector<Cell> recorded_cells(const std::string& path, int episode, int step) {
   auto file = h5::File::open_read_only(path);

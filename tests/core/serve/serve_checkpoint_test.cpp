@@ -15,12 +15,15 @@
 
 #include "core/serve/http_client.h"
 #include "tests/algorithms/tiny_world.h"
+#include "tests/core/serve/serve_log.h"
 #include "tests/support/background_run.h"
 #include "tests/support/run_command.h"
 
 namespace uavmarl {
 namespace {
 
+using test::bound_port;
+using test::read_text;
 using test::run_uavmarl;
 using test::ScratchDir;
 
@@ -62,19 +65,6 @@ const Trained kTrained[] = {
          "--episodes 1 --quiet --out t.h5",
      std::string("--config ") + UAVMARL_SOURCE_DIR + "/experiments/quick/ppo-brussels.ini"},
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int bound_port(const std::string& log) {
-  std::smatch m;
-  static const std::regex line(R"(serving .* at http://127\.0\.0\.1:([0-9]+)/)");
-  return std::regex_search(log, m, line) ? std::stoi(m[1]) : 0;
-}
 
 class ServeCheckpoint : public ::testing::TestWithParam<Trained> {
  protected:

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/serve/http_client.h"
+#include "tests/core/serve/serve_log.h"
 #include "tests/support/background_run.h"
 #include "tests/support/run_command.h"
 
@@ -17,22 +18,12 @@ namespace uavmarl {
 namespace {
 
 using test::BackgroundRun;
+using test::bound_port;
+using test::read_text;
 using test::run_uavmarl;
 using test::ScratchDir;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The port of the "serving ... at http://127.0.0.1:PORT/" line, or 0 before it appears.
-int bound_port(const std::string& log) {
-  std::smatch m;
-  static const std::regex line(R"(serving .* at http://127\.0\.0\.1:([0-9]+)/)");
-  return std::regex_search(log, m, line) ? std::stoi(m[1]) : 0;
-}
 
 class ServeCommandSignal : public ::testing::TestWithParam<int> {};
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/serve/http_client.h"
+#include "tests/core/serve/serve_log.h"
 #include "tests/support/background_run.h"
 #include "tests/support/run_command.h"
 
@@ -21,6 +22,8 @@ namespace uavmarl {
 namespace {
 
 using test::BackgroundRun;
+using test::bound_port;
+using test::read_text;
 using test::run_shell;
 using test::ScratchDir;
 
@@ -30,19 +33,6 @@ test::CommandResult serve_briefly(const std::string& arguments, const std::strin
                                   const std::string& environment = "") {
   return run_shell("cd '" + dir + "' && " + environment + " timeout 20 '" +
                    std::string(UAVMARL_BINARY) + "' serve --port 0 " + arguments + " 2>&1");
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int bound_port(const std::string& log) {
-  std::smatch m;
-  static const std::regex line(R"(serving .* at http://127\.0\.0\.1:([0-9]+)/)");
-  return std::regex_search(log, m, line) ? std::stoi(m[1]) : 0;
 }
 
 TEST(ServeOptions, AClockSpeedOutsideItsRangeExits2) {
