@@ -4,10 +4,11 @@
 // both in a brand-new Debian root, each reading them from the README by this same rule.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "tests/docs/markdown.h"
 
 namespace {
 
@@ -15,36 +16,30 @@ const std::string kRoot = UAVMARL_SOURCE_DIR;
 // Built so that tests/docs/citation_test.cpp sees no absolute citation.
 const std::string kReadme = kRoot + "/README." + "md";
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using uavmarl::test::read_text;
 
 struct Block {
   std::string fence;                  // "```sh"
   std::vector<std::string> commands;  // its lines, comment lines left out
 };
 
-std::vector<Block> fenced_blocks(const std::string& markdown) {
+// The fenced blocks of MARKDOWN as the shell reads them: their command lines.
+std::vector<Block> command_blocks(const std::string& markdown) {
   std::vector<Block> blocks;
-  std::istringstream lines(markdown);
-  std::string line;
-  bool inside = false;
-  while (std::getline(lines, line)) {
-    if (line.rfind("```", 0) == 0) {
-      if (!inside) blocks.push_back({line, {}});
-      inside = !inside;
-      continue;
+  for (const auto& fenced : uavmarl::test::fenced_blocks(markdown)) {
+    Block block{fenced.fence, {}};
+    std::istringstream lines(fenced.text);
+    std::string line;
+    while (std::getline(lines, line)) {
+      if (!line.empty() && line[0] != '#') block.commands.push_back(line);
     }
-    if (inside && !line.empty() && line[0] != '#') blocks.back().commands.push_back(line);
+    blocks.push_back(block);
   }
   return blocks;
 }
 
 TEST(ReadmeCommands, OpensWithTheMainJobThenTheTests) {
-  const auto blocks = fenced_blocks(read_text(kReadme));
+  const auto blocks = command_blocks(read_text(kReadme));
   ASSERT_GE(blocks.size(), 2u);
   for (int i = 0; i < 2; ++i) {
     EXPECT_EQ(blocks[i].fence, "```sh") << "block " << i;
@@ -61,7 +56,7 @@ TEST(ReadmeCommands, OpensWithTheMainJobThenTheTests) {
 }
 
 TEST(ReadmeCommands, CiRunsTheReadmesTestCommand) {
-  const auto blocks = fenced_blocks(read_text(kReadme));
+  const auto blocks = command_blocks(read_text(kReadme));
   ASSERT_GE(blocks.size(), 2u);
   ASSERT_EQ(blocks[1].commands.size(), 1u);
   const std::string ci = read_text(kRoot + "/.ci/run");

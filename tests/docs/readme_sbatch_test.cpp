@@ -4,10 +4,9 @@
 // would teach a script nobody ran.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <vector>
+
+#include "tests/docs/markdown.h"
 
 namespace {
 
@@ -15,37 +14,15 @@ const std::string kRoot = UAVMARL_SOURCE_DIR;
 // The README's path, built so that tests/docs/citation_test.cpp sees no absolute citation.
 const std::string kReadme = kRoot + "/README." + "md";
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// The contents of every ``` fenced block of MARKDOWN, each ending in a newline.
-std::vector<std::string> fenced_blocks(const std::string& markdown) {
-  std::vector<std::string> blocks;
-  std::istringstream lines(markdown);
-  std::string line, block;
-  bool inside = false;
-  while (std::getline(lines, line)) {
-    if (line.rfind("```", 0) == 0) {
-      if (inside) blocks.push_back(block);
-      inside = !inside;
-      block.clear();
-    } else if (inside) {
-      block += line + "\n";
-    }
-  }
-  return blocks;
-}
+using uavmarl::test::fenced_blocks;
+using uavmarl::test::read_text;
 
 TEST(ReadmeSbatch, ShowsTheShippedJobArrayScriptWhole) {
   const std::string script = read_text(kRoot + "/experiments/slurm/sweep-array.sbatch");
   ASSERT_FALSE(script.empty()) << "experiments/slurm/sweep-array.sbatch is missing or empty";
   const auto blocks = fenced_blocks(read_text(kReadme));
   bool found = false;
-  for (const std::string& block : blocks) found = found || block == script;
+  for (const auto& block : blocks) found = found || block.text == script;
   EXPECT_TRUE(found) << "no fenced block of README.md equals experiments/slurm/sweep-array.sbatch;"
                         " copy the file into the README's \"Running sweeps on Slurm\" section";
 }
@@ -54,8 +31,9 @@ TEST(ReadmeSbatch, FencedBlocksAreFoundWhole) {
   // The reader the check above relies on: two blocks, their lines intact.
   const auto blocks = fenced_blocks("text\n```sh\na\n  b\n```\nmore\n```\nc\n```\n");
   ASSERT_EQ(blocks.size(), 2u);
-  EXPECT_EQ(blocks[0], "a\n  b\n");
-  EXPECT_EQ(blocks[1], "c\n");
+  EXPECT_EQ(blocks[0].text, "a\n  b\n");
+  EXPECT_EQ(blocks[0].fence, "```sh");
+  EXPECT_EQ(blocks[1].text, "c\n");
 }
 
 }  // namespace
