@@ -27,14 +27,19 @@ void MissionBoundTracker::add_task(int created_step, int trip_cells) {
 
 void MissionBoundTracker::observe(const Env& env) {
   // A task created in this step is active at its end (nothing removes a task in the step
-  // that creates it), and ids grow in creation order.
+  // that creates it), and the active tasks keep creation order, so the new ones are the
+  // last, with ids above every id already counted: read back from the end to the first
+  // seen one, which is at once on a step that created nothing.
   const Scenario& scenario = env.scenario();
-  for (const Task& task : env.active_tasks()) {
-    if (task.id <= last_id_seen_) continue;
-    last_id_seen_ = task.id;
+  const std::span<const Task> tasks = env.active_tasks();
+  size_t first_new = tasks.size();
+  while (first_new > 0 && tasks[first_new - 1].id > last_id_seen_) --first_new;
+  for (size_t i = first_new; i < tasks.size(); ++i) {
+    const Task& task = tasks[i];
     add_task(task.created_step, manhattan(scenario.depot_cell(task.source_depot),
                                           scenario.clinic_cell(task.target_clinic)));
   }
+  if (first_new < tasks.size()) last_id_seen_ = tasks.back().id;
 }
 
 MissionBound MissionBoundTracker::bound() const {
