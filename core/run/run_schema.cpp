@@ -3,7 +3,7 @@
 #include "core/config/run_keys.h"
 #include "core/env/env_keys.h"
 #include "core/nn/precision.h"
-#include "core/sweep/sweep_keys.h"
+#include "core/run/sweep_section.h"
 #include "core/train/train_keys.h"
 
 namespace uavmarl {

@@ -1,4 +1,4 @@
-#include "core/results/bench_writer.h"
+#include "core/bench/bench_writer.h"
 
 #include "core/io/table_io.h"
 
