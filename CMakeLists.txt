@@ -103,28 +103,19 @@ if(NOT UAVMARL_GIT_COMMIT)
 endif()
 configure_file(core/version.cpp.in ${UAVMARL_GENERATED_DIR}/version.cpp @ONLY)
 
-# core: simulator, networks, pools, HDF5 I/O, configuration, registry.
-# Shared, so that plug-ins loaded with dlopen link the same registry and types.
-file(GLOB_RECURSE UAVMARL_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
-add_library(uavmarl_core SHARED
-  ${UAVMARL_CORE_SOURCES}
-  ${UAVMARL_GENERATED_DIR}/embedded_brussels.cpp
-  ${UAVMARL_GENERATED_DIR}/embedded_paper_table.cpp
-  ${UAVMARL_GENERATED_DIR}/embedded_rllib_defaults.cpp
-  ${UAVMARL_GENERATED_DIR}/embedded_serve_html.cpp
-  ${UAVMARL_GENERATED_DIR}/embedded_serve_js.cpp
-  ${UAVMARL_GENERATED_DIR}/embedded_serve_css.cpp
-  ${UAVMARL_GENERATED_DIR}/version.cpp)
-target_include_directories(uavmarl_core PUBLIC ${CMAKE_SOURCE_DIR})
-# HDF5 is public: core/io headers expose hid_t.
-target_link_libraries(uavmarl_core
-  PUBLIC Eigen3::Eigen TBB::tbb Boost::headers Threads::Threads nlohmann_json::nlohmann_json
-         ${HDF5_C_LIBRARIES})
-target_include_directories(uavmarl_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
-target_link_libraries(uavmarl_core PRIVATE DNNL::dnnl ${OpenMP_CXX_LIBRARIES})
-target_include_directories(uavmarl_core SYSTEM PRIVATE ${OSMIUM_INCLUDE_DIR} ${PROTOZERO_INCLUDE_DIR})
-target_link_libraries(uavmarl_core PRIVATE EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 ${LZ4_LIBRARY})
-target_compile_definitions(uavmarl_core PRIVATE OSMIUM_WITH_LZ4)
+# Include trees: each library's include path is a folder of links to the source folders it
+# may see (core/CMakeLists.txt says why). uavmarl_expose(TREE PATH) links the repository's
+# PATH (a folder or a file) into <build>/layers/TREE/PATH.
+set(UAVMARL_LAYER_TREES ${CMAKE_BINARY_DIR}/layers)
+function(uavmarl_expose tree path)
+  get_filename_component(parent ${UAVMARL_LAYER_TREES}/${tree}/${path} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${path} ${UAVMARL_LAYER_TREES}/${tree}/${path} SYMBOLIC)
+endfunction()
+
+# core: the simulator, networks, pools, HDF5 I/O, configuration and registry, as one
+# library per layer (core/CMakeLists.txt).
+add_subdirectory(core)
 
 # algorithms: the built-in learning algorithms, registered by the executable.
 file(GLOB_RECURSE UAVMARL_ALGO_SOURCES CONFIGURE_DEPENDS algorithms/*.cpp)
@@ -132,10 +123,14 @@ if(UAVMARL_ALGO_SOURCES)
   # Shared, like core, so that a plug-in algorithm reuses algorithms/common and the
   # built-in learners (tests/plugins/fixtures/reused_ppo.cc) instead of copying them.
   add_library(uavmarl_algorithms SHARED ${UAVMARL_ALGO_SOURCES})
-  target_link_libraries(uavmarl_algorithms PUBLIC uavmarl_core)
+  # Like a layer (core/CMakeLists.txt): it sees its own headers and the layers it builds on.
+  uavmarl_expose(algorithms algorithms)
+  target_include_directories(uavmarl_algorithms PUBLIC ${UAVMARL_LAYER_TREES}/algorithms)
+  target_link_libraries(uavmarl_algorithms PUBLIC uavmarl_train)
+  target_link_options(uavmarl_algorithms PRIVATE -Wl,--no-undefined)
 else()
   add_library(uavmarl_algorithms INTERFACE)
-  target_link_libraries(uavmarl_algorithms INTERFACE uavmarl_core)
+  target_link_libraries(uavmarl_algorithms INTERFACE uavmarl_train)
 endif()
 
 # Plug-ins are shared libraries in <build>/plugins, next to the executable.
@@ -147,12 +142,16 @@ list(REMOVE_ITEM UAVMARL_CLI_SOURCES ${CMAKE_SOURCE_DIR}/cli/main.cpp)
 add_library(uavmarl_cli STATIC ${UAVMARL_CLI_SOURCES})
 target_link_libraries(uavmarl_cli PUBLIC uavmarl_algorithms uavmarl_plugin_loader uavmarl_core
                       Boost::program_options)
+uavmarl_expose(cli cli)
+target_include_directories(uavmarl_cli PUBLIC ${UAVMARL_LAYER_TREES}/cli)
 add_executable(uavmarl cli/main.cpp)
 target_link_libraries(uavmarl PRIVATE uavmarl_cli)
 set_target_properties(uavmarl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(uavmarl uavmarl_default_plugins)
 
-install(TARGETS uavmarl uavmarl_core uavmarl_algorithms RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
+get_property(UAVMARL_LAYER_TARGETS GLOBAL PROPERTY UAVMARL_LAYERS)
+install(TARGETS uavmarl ${UAVMARL_LAYER_TARGETS} uavmarl_algorithms
+        RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
 
 if(UAVMARL_TESTS)
   enable_testing()

@@ -1,11 +1,18 @@
+# Plug-ins see the registry's layer (core/CMakeLists.txt) and plugins/, the folder of
+# plugin_api.h, and nothing above.
+uavmarl_expose(plugins plugins)
+add_library(uavmarl_plugin_api INTERFACE)
+target_include_directories(uavmarl_plugin_api INTERFACE ${UAVMARL_LAYER_TREES}/plugins)
+target_link_libraries(uavmarl_plugin_api INTERFACE uavmarl_train)
+
 add_library(uavmarl_plugin_loader STATIC plugin_loader.cpp)
-target_link_libraries(uavmarl_plugin_loader PUBLIC uavmarl_core ${CMAKE_DL_LIBS})
+target_link_libraries(uavmarl_plugin_loader PUBLIC uavmarl_plugin_api ${CMAKE_DL_LIBS})
 
 # uavmarl_add_plugin(NAME SOURCES...): a shared library in <build>/plugins that the
 # executable loads at start; only the entry point is exported.
 function(uavmarl_add_plugin name)
   add_library(${name} MODULE ${ARGN})
-  target_link_libraries(${name} PRIVATE uavmarl_core)
+  target_link_libraries(${name} PRIVATE uavmarl_plugin_api)
   set_target_properties(${name} PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${UAVMARL_PLUGIN_OUTPUT_DIR}
     PREFIX "lib"

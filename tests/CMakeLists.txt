@@ -6,6 +6,8 @@ include(GoogleTest)
 file(GLOB_RECURSE UAVMARL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(uavmarl_tests ${UAVMARL_TEST_SOURCES})
 target_link_libraries(uavmarl_tests PRIVATE uavmarl_cli GTest::gtest GTest::gtest_main)
+# The tests reach into every folder (tests/support, cli/, plugins/...) from the repository root.
+target_include_directories(uavmarl_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(uavmarl_tests PRIVATE
   UAVMARL_BINARY="$<TARGET_FILE:uavmarl>"
   UAVMARL_PLUGIN_DIR="${UAVMARL_PLUGIN_OUTPUT_DIR}"
@@ -27,6 +29,7 @@ set(UAVMARL_TEST_PROGRAMS
   osmium gzip bzip2                                  # OSM extracts in every format
   ffmpeg ffprobe                                     # episode videos
   chromium                                           # the serve page's browser test
+  readelf                                            # the libraries the layers test reads
   munged slurmctld slurmd sbatch scontrol squeue scancel sinfo)  # the Slurm test
 set(UAVMARL_TEST_PROGRAM_PATHS "")
 foreach(program ${UAVMARL_TEST_PROGRAMS})
@@ -66,10 +69,18 @@ add_test(NAME setup_build_script_reconfigures
 set_tests_properties(setup_packages setup_packages_names_a_missing_package
                      setup_build_script_reconfigures PROPERTIES TIMEOUT 300 LABELS setup)
 
+# The core's layers (core/CMakeLists.txt): no include reaches up, the include trees stop one
+# that would, the Python module links only what it uses, and README.md lists them as built.
+add_test(NAME layers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/setup/layers_test.py
+                 --source ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR}
+                 --readelf "${UAVMARL_TEST_PROGRAM_READELF}")
+set_tests_properties(layers PROPERTIES TIMEOUT 300 LABELS setup)
+
 # Plug-ins the loader tests load: one good, three broken in different ways.
 foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)
   add_library(test_plugin_${fixture} MODULE plugins/fixtures/${fixture}.cc)
-  target_link_libraries(test_plugin_${fixture} PRIVATE uavmarl_core)
+  target_link_libraries(test_plugin_${fixture} PRIVATE uavmarl_plugin_api)
   set_target_properties(test_plugin_${fixture} PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins
     OUTPUT_NAME ${fixture} PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
@@ -77,7 +88,7 @@ foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)
 endforeach()
 # A plug-in algorithm that reuses the shared algorithm library.
 add_library(test_plugin_reused_ppo MODULE plugins/fixtures/reused_ppo.cc)
-target_link_libraries(test_plugin_reused_ppo PRIVATE uavmarl_algorithms)
+target_link_libraries(test_plugin_reused_ppo PRIVATE uavmarl_algorithms uavmarl_plugin_api)
 set_target_properties(test_plugin_reused_ppo PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins
   OUTPUT_NAME reused_ppo PREFIX "lib" CXX_VISIBILITY_PRESET hidden)

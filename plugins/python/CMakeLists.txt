@@ -26,7 +26,8 @@ set(UAVMARL_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/uavmarl)
 pybind11_add_module(uavmarl_python MODULE NO_EXTRAS
   module.cpp bind_config.cpp bind_batch_env.cpp bind_policy.cpp
   batch_env.cpp batch_policy.cpp module_config.cpp module_registry.cpp)
-target_link_libraries(uavmarl_python PRIVATE uavmarl_algorithms uavmarl_plugin_loader uavmarl_core)
+# Only the layers it uses (core/CMakeLists.txt): no service, OpenStreetMap reader or bench.
+target_link_libraries(uavmarl_python PRIVATE uavmarl_algorithms uavmarl_plugin_loader uavmarl_run)
 set_target_properties(uavmarl_python PROPERTIES
   OUTPUT_NAME _uavmarl
   LIBRARY_OUTPUT_DIRECTORY ${UAVMARL_PYTHON_PACKAGE_DIR})
