@@ -1,7 +1,7 @@
 // Step phase 7. UAVs see each other only within
 // comm.range_m (cell centres, Euclidean); with comm.relay, what one UAV knows spreads over
 // its connected component, so each member ends with the freshest sighting any member had.
-#include "core/env/env.h"
+#include "core/env/phases.h"
 
 namespace uavmarl {
 namespace {
@@ -14,48 +14,50 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
-}  // namespace
-
-void Env::communicate() {
-  const int n = fleet_size_;
-  for (int i = 0; i < n; ++i) {
-    state_.known[i * n + i] = {state_.uavs[i].cell, state_.step};
-    component_[i] = i;
-  }
-  for (int i = 0; i < n; ++i) {
-    const Cell a = state_.uavs[i].cell;
-    for (int j = i + 1; j < n; ++j) {
-      const Cell b = state_.uavs[j].cell;
-      const int dx = a.x - b.x;
-      const int dy = a.y - b.y;
-      if (dx * dx + dy * dy > comm_range_cells_sq_) continue;
-      ++state_.metrics.comm_contacts;
-      state_.known[i * n + j] = {b, state_.step};
-      state_.known[j * n + i] = {a, state_.step};
-      if (config_.comm_relay) component_[find_root(component_, i)] = find_root(component_, j);
-    }
-  }
-  if (config_.comm_relay) relay_knowledge();
-}
-
-void Env::relay_knowledge() {
-  const int n = fleet_size_;
-  for (int i = 0; i < n; ++i) component_[i] = find_root(component_, i);
+void relay_knowledge(Sim& sim) {
+  const int n = sim.fleet_size;
+  for (int i = 0; i < n; ++i) sim.scratch.component[i] = find_root(sim.scratch.component, i);
   for (int k = 0; k < n; ++k) {  // what the component of each member knows of UAV k
     for (int root = 0; root < n; ++root) {
-      if (component_[root] != root) continue;
+      if (sim.scratch.component[root] != root) continue;
       const Sighting* freshest = nullptr;
       for (int m = 0; m < n; ++m) {
-        if (component_[m] != root) continue;
-        const Sighting& s = state_.known[m * n + k];
+        if (sim.scratch.component[m] != root) continue;
+        const Sighting& s = sim.state.known[m * n + k];
         if (freshest == nullptr || s.step > freshest->step) freshest = &s;
       }
       const Sighting best = *freshest;
       for (int m = 0; m < n; ++m) {
-        if (component_[m] == root) state_.known[m * n + k] = best;
+        if (sim.scratch.component[m] == root) sim.state.known[m * n + k] = best;
       }
     }
   }
+}
+
+}  // namespace
+
+void communicate(Sim& sim) {
+  const int n = sim.fleet_size;
+  for (int i = 0; i < n; ++i) {
+    sim.state.known[i * n + i] = {sim.state.uavs[i].cell, sim.state.step};
+    sim.scratch.component[i] = i;
+  }
+  for (int i = 0; i < n; ++i) {
+    const Cell a = sim.state.uavs[i].cell;
+    for (int j = i + 1; j < n; ++j) {
+      const Cell b = sim.state.uavs[j].cell;
+      const int dx = a.x - b.x;
+      const int dy = a.y - b.y;
+      if (dx * dx + dy * dy > sim.comm_range_cells_sq) continue;
+      ++sim.state.metrics.comm_contacts;
+      sim.state.known[i * n + j] = {b, sim.state.step};
+      sim.state.known[j * n + i] = {a, sim.state.step};
+      if (sim.config.comm_relay)
+        sim.scratch.component[find_root(sim.scratch.component, i)] =
+            find_root(sim.scratch.component, j);
+    }
+  }
+  if (sim.config.comm_relay) relay_knowledge(sim);
 }
 
 }  // namespace uavmarl

@@ -1,38 +1,21 @@
 // Step phase 3: service at depots and clinics, UAVs visited in a fresh random
 // permutation so that no UAV index is favoured when two compete for the same task.
-#include "core/env/env.h"
+#include "core/env/phases.h"
 
 #include <algorithm>
 
 namespace uavmarl {
-
-bool Env::serve_uavs() {
-  for (int i = 0; i < fleet_size_; ++i) permutation_[i] = i;
-  for (int i = fleet_size_ - 1; i > 0; --i) {  // Fisher-Yates
-    std::swap(permutation_[i], permutation_[state_.rng.below(static_cast<uint32_t>(i + 1))]);
-  }
-  bool serviced = false;
-  for (const int i : permutation_) {
-    refill(i);
-    if (state_.uavs[i].task_id < 0) {
-      serviced |= pick_up(i);
-    } else {
-      serviced |= deliver(i);
-    }
-  }
-  return serviced;
-}
-
-void Env::refill(int i) {
-  Uav& uav = state_.uavs[i];
-  if (!stayed_[i] || uav.payload >= config_.payload_max) return;
-  if (scenario_->depot_at(uav.cell) < 0) return;
-  uav.payload = config_.payload_max;
-  ++state_.metrics.refills;
-  pay(i, RewardRow::kRefill, config_.reward.refill);
-}
-
 namespace {
+
+void refill(Sim& sim, int i) {
+  Uav& uav = sim.state.uavs[i];
+  if (!sim.scratch.stayed[i] || uav.payload >= sim.config.payload_max) return;
+  if (sim.scenario->depot_at(uav.cell) < 0) return;
+  uav.payload = sim.config.payload_max;
+  ++sim.state.metrics.refills;
+  pay(sim, i, RewardRow::kRefill, sim.config.reward.refill);
+}
+
 // Service energy is drawn down to zero but never refused, so a grounded UAV that is
 // already on its target still delivers (core/env/RULES.md section 2).
 void pay_service(Uav& uav, double service_wh, EpisodeMetrics& metrics) {
@@ -47,17 +30,17 @@ bool picks_before(const Task& a, const Task& b) {
   if (a.deadline_step != b.deadline_step) return a.deadline_step < b.deadline_step;
   return a.id < b.id;
 }
-}  // namespace
 
-bool Env::pick_up(int i) {
-  Uav& uav = state_.uavs[i];
+bool pick_up(Sim& sim, int i) {
+  Uav& uav = sim.state.uavs[i];
   if (uav.payload < 1) return false;
   // Wind-down (section 6): once the quota is delivered the mission takes no new task.
-  if (config_.wind_down && state_.metrics.delivered >= config_.tasks_to_complete) return false;
-  const int depot = scenario_->depot_at(uav.cell);
+  if (sim.config.wind_down && sim.state.metrics.delivered >= sim.config.tasks_to_complete)
+    return false;
+  const int depot = sim.scenario->depot_at(uav.cell);
   if (depot < 0) return false;
   Task* best = nullptr;
-  for (Task& task : state_.tasks) {
+  for (Task& task : sim.state.tasks) {
     if (task.holder >= 0 || task.source_depot != depot) continue;
     if (best == nullptr || picks_before(task, *best)) best = &task;
   }
@@ -65,52 +48,73 @@ bool Env::pick_up(int i) {
   best->holder = i;
   uav.task_id = best->id;
   uav.payload -= 1;
-  pay_service(uav, config_.service_wh, state_.metrics);
-  ++state_.metrics.pickups;
-  pay(i, RewardRow::kPickup, config_.reward.pickup);
+  pay_service(uav, sim.config.service_wh, sim.state.metrics);
+  ++sim.state.metrics.pickups;
+  pay(sim, i, RewardRow::kPickup, sim.config.reward.pickup);
   if (best->urgency != Urgency::kStandard) {
-    pay(i, RewardRow::kClaim, config_.reward.priority_claim);
+    pay(sim, i, RewardRow::kClaim, sim.config.reward.priority_claim);
   }
-  if (record_tasks_) {
-    task_log_[best->id].picked_up_step = state_.step;
-    task_log_[best->id].holder = i;
+  if (sim.record_tasks) {
+    sim.task_log[best->id].picked_up_step = sim.state.step;
+    sim.task_log[best->id].holder = i;
   }
-  set_grounded_if_empty(uav);
+  set_grounded_if_empty(sim, uav);
   return true;
 }
 
-bool Env::deliver(int i) {
-  Uav& uav = state_.uavs[i];
-  const int clinic = scenario_->clinic_at(uav.cell);
+bool deliver(Sim& sim, int i) {
+  Uav& uav = sim.state.uavs[i];
+  const int clinic = sim.scenario->clinic_at(uav.cell);
   if (clinic < 0) return false;
-  const auto it = std::find_if(state_.tasks.begin(), state_.tasks.end(),
+  const auto it = std::find_if(sim.state.tasks.begin(), sim.state.tasks.end(),
                                [&](const Task& task) { return task.id == uav.task_id; });
-  if (it == state_.tasks.end() || it->target_clinic != clinic) return false;
+  if (it == sim.state.tasks.end() || it->target_clinic != clinic) return false;
   const Task& task = *it;
-  const RewardConfig& r = config_.reward;
-  const bool on_time = state_.step <= task.deadline_step;
-  pay(i, RewardRow::kDelivery, r.delivery);
+  const RewardConfig& r = sim.config.reward;
+  const bool on_time = sim.state.step <= task.deadline_step;
+  pay(sim, i, RewardRow::kDelivery, r.delivery);
   if (on_time) {
-    if (task.urgency == Urgency::kCritical) pay(i, RewardRow::kBonus, r.critical_bonus);
-    if (task.urgency == Urgency::kUrgent) pay(i, RewardRow::kBonus, r.urgent_bonus);
-    pay(i, RewardRow::kEarly,
-        r.early * (task.deadline_step - state_.step) / config_.deadline(task.urgency));
-    ++state_.metrics.delivered_on_time;
-    ++state_.metrics.on_time_by_urgency[static_cast<int>(task.urgency)];
+    if (task.urgency == Urgency::kCritical) pay(sim, i, RewardRow::kBonus, r.critical_bonus);
+    if (task.urgency == Urgency::kUrgent) pay(sim, i, RewardRow::kBonus, r.urgent_bonus);
+    pay(sim, i, RewardRow::kEarly,
+        r.early * (task.deadline_step - sim.state.step) / sim.config.deadline(task.urgency));
+    ++sim.state.metrics.delivered_on_time;
+    ++sim.state.metrics.on_time_by_urgency[static_cast<int>(task.urgency)];
   } else {
-    ++state_.metrics.delivered_late;
+    ++sim.state.metrics.delivered_late;
   }
-  ++state_.metrics.delivered;
+  ++sim.state.metrics.delivered;
   ++uav.delivered;
-  state_.metrics.latency_steps_sum += state_.step - task.created_step;
-  state_.inventory[clinic] += task.restock ? config_.restock_units : config_.units_per_delivery;
-  if (task.restock) state_.restock_open[clinic] = 0;
-  if (record_tasks_) task_log_[task.id].delivered_step = state_.step;
-  pay_service(uav, config_.service_wh, state_.metrics);
+  sim.state.metrics.latency_steps_sum += sim.state.step - task.created_step;
+  sim.state.inventory[clinic] +=
+      task.restock ? sim.config.restock_units : sim.config.units_per_delivery;
+  if (task.restock) sim.state.restock_open[clinic] = 0;
+  if (sim.record_tasks) sim.task_log[task.id].delivered_step = sim.state.step;
+  pay_service(uav, sim.config.service_wh, sim.state.metrics);
   uav.task_id = -1;
-  remove_task(static_cast<int>(it - state_.tasks.begin()));
-  set_grounded_if_empty(uav);
+  remove_task(sim, static_cast<int>(it - sim.state.tasks.begin()));
+  set_grounded_if_empty(sim, uav);
   return true;
+}
+
+}  // namespace
+
+bool serve_uavs(Sim& sim) {
+  for (int i = 0; i < sim.fleet_size; ++i) sim.scratch.permutation[i] = i;
+  for (int i = sim.fleet_size - 1; i > 0; --i) {  // Fisher-Yates
+    std::swap(sim.scratch.permutation[i],
+              sim.scratch.permutation[sim.state.rng.below(static_cast<uint32_t>(i + 1))]);
+  }
+  bool serviced = false;
+  for (const int i : sim.scratch.permutation) {
+    refill(sim, i);
+    if (sim.state.uavs[i].task_id < 0) {
+      serviced |= pick_up(sim, i);
+    } else {
+      serviced |= deliver(sim, i);
+    }
+  }
+  return serviced;
 }
 
 }  // namespace uavmarl

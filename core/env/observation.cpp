@@ -38,32 +38,32 @@ void write_urgency(Urgency u, float* out) {
 
 void Env::gather_observation_context() const {
   ObservationContext& c = obs_context_;
-  c.inv_w = 1.0f / static_cast<float>(scenario_->width());
-  c.inv_h = 1.0f / static_cast<float>(scenario_->height());
-  c.inv_max_steps = 1.0f / static_cast<float>(config_.max_steps);
-  c.inv_standard = 1.0f / static_cast<float>(config_.deadline(Urgency::kStandard));
-  const bool in_steps = config_.obs_offsets == ObsOffsets::kSteps;
+  c.inv_w = 1.0f / static_cast<float>(sim_.scenario->width());
+  c.inv_h = 1.0f / static_cast<float>(sim_.scenario->height());
+  c.inv_max_steps = 1.0f / static_cast<float>(sim_.config.max_steps);
+  c.inv_standard = 1.0f / static_cast<float>(sim_.config.deadline(Urgency::kStandard));
+  const bool in_steps = sim_.config.obs_offsets == ObsOffsets::kSteps;
   c.offset_x = in_steps ? 1.0f : c.inv_w;
   c.offset_y = in_steps ? 1.0f : c.inv_h;
   c.pending_count = 0;
   std::fill(c.best_by_depot.begin(), c.best_by_depot.end(), kNoPending);
   std::fill(c.held_index.begin(), c.held_index.end(), -1);
-  const int step = state_.step;
+  const int step = sim_.state.step;
   const float inv_standard = c.inv_standard;
-  const int active = static_cast<int>(state_.tasks.size());
+  const int active = static_cast<int>(sim_.state.tasks.size());
   for (int index = 0; index < active; ++index) {
-    const Task& task = state_.tasks[index];
+    const Task& task = sim_.state.tasks[index];
     if (task.holder >= 0) {
       // The holder's task, found by id as Env::find_task does (a UAV whose task_id names
       // another task falls back to the search below).
-      if (task.holder < fleet_size_ && state_.uavs[task.holder].task_id == task.id) {
+      if (task.holder < sim_.fleet_size && sim_.state.uavs[task.holder].task_id == task.id) {
         c.held_index[task.holder] = index;
       }
       continue;
     }
     PendingView& view = c.pending[c.pending_count++];
-    view.source = scenario_->depot_cell(task.source_depot);
-    view.target = scenario_->clinic_cell(task.target_clinic);
+    view.source = sim_.scenario->depot_cell(task.source_depot);
+    view.target = sim_.scenario->clinic_cell(task.target_clinic);
     view.urgency = task.urgency;
     view.remaining = static_cast<float>(task.deadline_step - step) * inv_standard;
     // Ties after distance: urgency, deadline, then index (creation order, as the id).
@@ -76,22 +76,23 @@ void Env::gather_observation_context() const {
   c.pending_depots = 0;
   for (int d = 0; d < static_cast<int>(c.best_by_depot.size()); ++d) {
     if (c.best_by_depot[d] == kNoPending) continue;
-    c.pending_depot_cells[c.pending_depots] = scenario_->depot_cell(d);
+    c.pending_depot_cells[c.pending_depots] = sim_.scenario->depot_cell(d);
     c.pending_depot_keys[c.pending_depots] = c.best_by_depot[d];
     ++c.pending_depots;
   }
-  c.active_fraction = static_cast<float>(active) / static_cast<float>(config_.max_active);
+  c.active_fraction = static_cast<float>(active) / static_cast<float>(sim_.config.max_active);
   c.pending_fraction =
       active > 0 ? static_cast<float>(c.pending_count) / static_cast<float>(active) : 0.0f;
   const int held = active - c.pending_count;
-  c.mission_progress = static_cast<float>(state_.metrics.delivered + held) /
-                       static_cast<float>(config_.tasks_to_complete);
+  c.mission_progress = static_cast<float>(sim_.state.metrics.delivered + held) /
+                       static_cast<float>(sim_.config.tasks_to_complete);
 }
 
 void Env::write_observations(std::span<float> out) const {
   if (phase_timer_) phase_timer_->start();
   gather_observation_context();
-  for (int i = 0; i < fleet_size_; ++i) write_observation_in_context(i, out.data() + i * obs_size_);
+  for (int i = 0; i < sim_.fleet_size; ++i)
+    write_observation_in_context(i, out.data() + i * obs_size_);
   lap(StepPhase::kObservations);
 }
 
@@ -107,9 +108,9 @@ void Env::write_observation_in_context(int i, float* out) const {
   const float inv_w = c.inv_w, inv_h = c.inv_h;
   const float offset_x = c.offset_x, offset_y = c.offset_y;
   const float inv_max_steps = c.inv_max_steps, inv_standard = c.inv_standard;
-  const int step = state_.step;
-  const int n = fleet_size_;
-  const Uav& self = state_.uavs[i];
+  const int step = sim_.state.step;
+  const int n = sim_.fleet_size;
+  const Uav& self = sim_.state.uavs[i];
   const Cell at = self.cell;
   auto put_offset = [at, offset_x, offset_y](Cell to, float* slot) {
     slot[0] = static_cast<float>(to.x - at.x) * offset_x;
@@ -119,13 +120,13 @@ void Env::write_observation_in_context(int i, float* out) const {
   // 1. Own state.
   out[0] = static_cast<float>(at.x) * inv_w;
   out[1] = static_cast<float>(at.y) * inv_h;
-  out[2] = static_cast<float>(self.payload) / static_cast<float>(config_.payload_max);
+  out[2] = static_cast<float>(self.payload) / static_cast<float>(sim_.config.payload_max);
   out[3] = self.task_id >= 0 ? 1.0f : 0.0f;
-  out[4] = static_cast<float>(self.battery_wh / config_.battery_wh);
+  out[4] = static_cast<float>(self.battery_wh / sim_.config.battery_wh);
   out += 5;
 
   // 2. Others, by last-known distance, then id.
-  const Sighting* seen = &state_.known[static_cast<size_t>(i) * n];
+  const Sighting* seen = &sim_.state.known[static_cast<size_t>(i) * n];
   auto put_other = [&](int j, float* slot) {
     put_offset(seen[j].cell, slot);
     slot[2] = static_cast<float>(step - seen[j].step) * inv_max_steps;
@@ -176,7 +177,7 @@ void Env::write_observation_in_context(int i, float* out) const {
   out += 3 * others;
 
   // 3. The k nearest pending tasks: Manhattan to the source, then the tie key.
-  const int shown = std::min(c.pending_count, config_.obs_pending_tasks);
+  const int shown = std::min(c.pending_count, sim_.config.obs_pending_tasks);
   auto put_pending = [&](const PendingView& task, float* slot) {
     slot[0] = 1.0f;
     put_offset(task.source, slot + 1);
@@ -202,17 +203,17 @@ void Env::write_observation_in_context(int i, float* out) const {
     for (int k = 0; k < shown; ++k) put_pending(c.pending[keys[k] & 0xFFFF], out + 9 * k);
   }
   out += 9 * shown;
-  const int missing = (config_.obs_pending_tasks - shown) * 9;
+  const int missing = (sim_.config.obs_pending_tasks - shown) * 9;
   std::fill(out, out + missing, 0.0f);
   out += missing;
 
   // 4. Held task.
   const Task* held = nullptr;
   if (self.task_id >= 0) {
-    held = c.held_index[i] >= 0 ? &state_.tasks[c.held_index[i]] : find_task(self.task_id);
+    held = c.held_index[i] >= 0 ? &sim_.state.tasks[c.held_index[i]] : find_task(self.task_id);
   }
   if (held != nullptr) {
-    put_offset(scenario_->clinic_cell(held->target_clinic), out);
+    put_offset(sim_.scenario->clinic_cell(held->target_clinic), out);
     out[2] = static_cast<float>(held->deadline_step - step) * inv_standard;  // < 0 when late
     write_urgency(held->urgency, out + 3);
   } else {
@@ -221,9 +222,9 @@ void Env::write_observation_in_context(int i, float* out) const {
   out += 6;
 
   // 5-6. Nearest depot and clinic.
-  const int nearest_depot = scenario_->nearest_depot(at);
-  put_offset(scenario_->depot_cell(nearest_depot), out);
-  put_offset(scenario_->clinic_cell(scenario_->nearest_clinic(at)), out + 2);
+  const int nearest_depot = sim_.scenario->nearest_depot(at);
+  put_offset(sim_.scenario->depot_cell(nearest_depot), out);
+  put_offset(sim_.scenario->clinic_cell(sim_.scenario->nearest_clinic(at)), out + 2);
   out += 4;
 
   // 7. Global.
@@ -231,8 +232,9 @@ void Env::write_observation_in_context(int i, float* out) const {
   out[1] = c.pending_fraction;
   out[2] = static_cast<float>(step) * inv_max_steps;
   out += 3;
-  if (config_.obs_mission_progress) *out++ = c.mission_progress;
-  if (config_.obs_depot_flag) *out++ = c.best_by_depot[nearest_depot] != kNoPending ? 1.0f : 0.0f;
+  if (sim_.config.obs_mission_progress) *out++ = c.mission_progress;
+  if (sim_.config.obs_depot_flag)
+    *out++ = c.best_by_depot[nearest_depot] != kNoPending ? 1.0f : 0.0f;
 }
 
 }  // namespace uavmarl
