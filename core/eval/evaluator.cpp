@@ -48,10 +48,6 @@ void play_episode(Worker& w, uint64_t seed, Trajectory* trajectory) {
 
 }  // namespace
 
-uint64_t evaluation_episode_seed(uint64_t seed, int episode) {
-  return derive_seed(seed, kEvalStream, static_cast<uint64_t>(episode));
-}
-
 EvaluationResult evaluate(const EnvConfig& config, std::shared_ptr<const Scenario> scenario,
                           const PolicyFactory& make_policy, const EvaluationOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -72,7 +68,8 @@ EvaluationResult evaluate(const EnvConfig& config, std::shared_ptr<const Scenari
       worker = std::make_unique<Worker>(config, scenario, make_policy, options.stochastic);
     Trajectory* trajectory = e < recorded ? &result.trajectories[e] : nullptr;
     if (trajectory) trajectory->episode = e;
-    play_episode(*worker, evaluation_episode_seed(options.seed, e), trajectory);
+    play_episode(*worker, evaluation_episode_seed(options.seed, static_cast<uint64_t>(e)),
+                 trajectory);
     result.episodes[e] = worker->env.metrics();
     result.bounds[e] = worker->bound.bound();
     finished[e] = 1;

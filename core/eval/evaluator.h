@@ -1,6 +1,7 @@
 // Runs E evaluation episodes of one policy, in parallel on the current TBB arena.
-// Episode e is seeded derive_seed(seed, kEvalStream, e) and played by a policy instance
-// that begin_episode() resets with that seed, so results do not depend on threads.
+// Episode e is seeded evaluation_episode_seed(seed, e) (the one rule of
+// core/env/episode_seeds.h) and played by a policy instance that begin_episode() resets with
+// that seed, so results do not depend on threads.
 #pragma once
 
 #include <atomic>
@@ -10,13 +11,12 @@
 #include <vector>
 
 #include "core/env/episode_metrics.h"
+#include "core/env/episode_seeds.h"
 #include "core/eval/mission_bound.h"
 #include "core/eval/trajectory.h"
 #include "core/policy.h"
 
 namespace uavmarl {
-
-inline constexpr uint64_t kEvalStream = 0x6576616c;  // "eval"
 
 struct EvaluationOptions {
   int episodes = 100;
@@ -36,8 +36,6 @@ struct EvaluationResult {
   bool interrupted = false;
   double wall_s = 0.0;
 };
-
-uint64_t evaluation_episode_seed(uint64_t seed, int episode);
 
 EvaluationResult evaluate(const EnvConfig& config, std::shared_ptr<const Scenario> scenario,
                           const PolicyFactory& make_policy, const EvaluationOptions& options);

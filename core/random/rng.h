@@ -1,8 +1,8 @@
 // The random number generator every stochastic part of uavmarl uses.
 // xoshiro256** (Blackman & Vigna): fast, 256-bit state that checkpoints can store, and
-// seeded through splitmix64 so that nearby seeds give unrelated streams. Environment k's
-// episode e is seeded with derive_seed(seed, k, e), so no result depends on how threads
-// split the work (the EnvPool convention).
+// seeded through splitmix64 so that nearby seeds give unrelated streams. Episodes are seeded
+// with derive_seed by the one rule of core/env/episode_seeds.h, so no result depends on how
+// threads split the work (the EnvPool convention).
 #pragma once
 
 #include <array>
