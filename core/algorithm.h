@@ -69,19 +69,17 @@ struct AlgorithmEntry {
   std::string description;
   // The section of the algorithm's own keys ("ppo_lstm" for ppo-lstm): every key
   // declare_keys declares is SECTION.key, so tuning one algorithm never changes another.
-  std::string key_section;
-  std::function<void(config::Schema&)> declare_keys;
-  std::function<std::unique_ptr<Algorithm>(const TrainContext&)> make;
-  std::string origin;
+  std::string key_section = {};
+  std::function<void(config::Schema&)> declare_keys = nullptr;
+  std::function<std::unique_ptr<Algorithm>(const TrainContext&)> make = nullptr;
+  std::string origin = {};  // set by the registry: "built-in" or the plug-in's path
   // The OS threads beyond its caller's that a run of CONFIG starts when TrainContext::threads
   // is THREADS (at most THREADS - 1); empty: none, all its parallel work is TBB tasks. A
   // sweep takes them off the threads of its shared arena, so that they never oversubscribe.
-  std::function<int(const config::Config& config, int threads)> extra_threads;
+  std::function<int(const config::Config& config, int threads)> extra_threads = nullptr;
   // Its training time per agent step relative to ppo's, about: for a sweep to start its
-  // longest cells first. The built-ins' are the training times of the paper-quick
-  // learning-curve sweep's cells with their current defaults (README, "Sweeps: one arena
-  // for every cell"): ppo 23.1 s, ppo-large 25.3 s, ppo-lstm 42.9 s, a2c 7.3 s, appo 7.0 s,
-  // impala 6.1 s, mappo 26.8 s for 200 k agent steps. Never changes a result.
+  // longest cells first. Never changes a result. The built-ins' figures and how they were
+  // measured: algorithms/README.md, "Relative training costs".
   double relative_cost = 1.0;
 };
 

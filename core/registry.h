@@ -16,8 +16,8 @@ namespace uavmarl {
 struct PolicyEntry {
   std::string name;
   std::string description;  // one line, for `uavmarl list`
-  PolicyFactory make;
-  std::string origin;  // "built-in" or the plug-in's path
+  PolicyFactory make = nullptr;
+  std::string origin = {};  // set by the registry: "built-in" or the plug-in's path
 };
 
 class Registry {

@@ -111,14 +111,14 @@ std::unique_ptr<Policy> A2c::make_policy(bool stochastic) const {
 }
 
 void register_a2c(Registry& registry) {
-  registry.add_algorithm({"a2c",
-                          "A2C, synchronous, separate actor and critic MLPs (RLlib defaults)",
-                          "a2c",
-                          declare_a2c_keys,
-                          [](const TrainContext& c) { return std::make_unique<A2c>(c); },
-                          {},
-                          nullptr,
-                          0.3});
+  registry.add_algorithm({
+      .name = "a2c",
+      .description = "A2C, synchronous, separate actor and critic MLPs (RLlib defaults)",
+      .key_section = "a2c",
+      .declare_keys = declare_a2c_keys,
+      .make = [](const TrainContext& c) { return std::make_unique<A2c>(c); },
+      .relative_cost = 0.3,
+  });
 }
 
 }  // namespace uavmarl

@@ -21,17 +21,16 @@ std::unique_ptr<Impala> make_appo(const TrainContext& context) {
 }
 
 void register_appo(Registry& registry) {
-  registry.add_algorithm({"appo",
-                          "APPO: IMPALA with a clipped surrogate and a target network (RLlib "
-                          "defaults)",
-                          "appo",
-                          declare_appo_keys,
-                          [](const TrainContext& c) { return make_appo(c); },
-                          {},
-                          [](const config::Config& config, int threads) {
-                            return actor_thread_count(config, threads);
-                          },
-                          0.25});
+  registry.add_algorithm({
+      .name = "appo",
+      .description = "APPO: IMPALA with a clipped surrogate and a target network (RLlib defaults)",
+      .key_section = "appo",
+      .declare_keys = declare_appo_keys,
+      .make = [](const TrainContext& c) { return make_appo(c); },
+      .extra_threads = [](const config::Config& config,
+                          int threads) { return actor_thread_count(config, threads); },
+      .relative_cost = 0.25,
+  });
 }
 
 }  // namespace uavmarl

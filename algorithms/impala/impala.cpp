@@ -238,16 +238,16 @@ std::unique_ptr<Policy> Impala::make_policy(bool stochastic) const {
 }
 
 void register_impala(Registry& registry) {
-  registry.add_algorithm({"impala",
-                          "IMPALA: asynchronous actors, V-trace learner (RLlib defaults)",
-                          "impala",
-                          [](config::Schema& schema) { declare_impala_keys(schema, "impala"); },
-                          [](const TrainContext& c) { return std::make_unique<Impala>(c); },
-                          {},
-                          [](const config::Config& config, int threads) {
-                            return actor_thread_count(config, threads);
-                          },
-                          0.25});
+  registry.add_algorithm({
+      .name = "impala",
+      .description = "IMPALA: asynchronous actors, V-trace learner (RLlib defaults)",
+      .key_section = "impala",
+      .declare_keys = [](config::Schema& schema) { declare_impala_keys(schema, "impala"); },
+      .make = [](const TrainContext& c) { return std::make_unique<Impala>(c); },
+      .extra_threads = [](const config::Config& config,
+                          int threads) { return actor_thread_count(config, threads); },
+      .relative_cost = 0.25,
+  });
 }
 
 }  // namespace uavmarl

@@ -17,22 +17,21 @@ void declare_mappo_keys(config::Schema& schema) {
 }
 
 void register_mappo(Registry& registry) {
-  registry.add_algorithm(
-      {"mappo",
-       "MAPPO: PPO with a centralised critic on observation + global state (not in the paper)",
-       "mappo",
-       declare_mappo_keys,
-       [](const TrainContext& c) {
-         PpoVariant variant;
-         variant.section = "mappo";
-         variant.centralised_critic = true;
-         variant.vf_normalize = c.config.get_bool("mappo.vf_normalize");
-         variant.obs_normalize = c.config.get_bool("mappo.obs_normalize");
-         return std::make_unique<Ppo>(c, variant);
-       },
-       {},
-       nullptr,
-       1.0});
+  registry.add_algorithm({
+      .name = "mappo",
+      .description =
+          "MAPPO: PPO with a centralised critic on observation + global state (not in the paper)",
+      .key_section = "mappo",
+      .declare_keys = declare_mappo_keys,
+      .make =
+          [](const TrainContext& c) {
+            PpoVariant variant{.section = "mappo", .centralised_critic = true};
+            variant.vf_normalize = c.config.get_bool("mappo.vf_normalize");
+            variant.obs_normalize = c.config.get_bool("mappo.obs_normalize");
+            return std::make_unique<Ppo>(c, variant);
+          },
+      .relative_cost = 1.0,
+  });
 }
 
 }  // namespace uavmarl

@@ -239,51 +239,53 @@ std::unique_ptr<Policy> Ppo::make_policy(bool stochastic) const {
 }
 
 void register_ppo(Registry& registry) {
-  registry.add_algorithm(
-      {"ppo",
-       "PPO, separate actor and critic MLPs (RLlib defaults but for 7 keys: README)",
-       "ppo",
-       [](config::Schema& schema) {
-         declare_ppo_keys(schema);
-         // Off by default (RLlib has no value normalisation); mappo's is on. An ablation
-         // row of the README tests it on ppo alone.
-         declare_vf_normalize_key(schema, "ppo", false);
-         declare_obs_normalize_key(schema, "ppo");
-       },
-       [](const TrainContext& c) {
-         PpoVariant variant;
-         variant.vf_normalize = c.config.get_bool("ppo.vf_normalize");
-         variant.obs_normalize = c.config.get_bool("ppo.obs_normalize");
-         return std::make_unique<Ppo>(c, variant);
-       },
-       {},
-       nullptr,
-       1.0});
-  registry.add_algorithm({"ppo-large",
-                          "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
-                          "ppo_large",
-                          [](config::Schema& schema) {
-                            // ppo's working defaults on the shared trunk, the critic's
-                            // targets normalised so that the value loss at weight 1 does
-                            // not swamp the policy's gradient in the trunk (README, "Why
-                            // PPO stalled").
-                            PpoConfig defaults;
-                            defaults.hidden = {512, 512, 256};
-                            declare_ppo_keys(schema, "ppo_large", defaults,
-                                             "Hidden layer sizes of the trunk shared by actor "
-                                             "and critic, comma-separated");
-                            declare_vf_normalize_key(schema, "ppo_large", true);
-                            declare_obs_normalize_key(schema, "ppo_large");
-                          },
-                          [](const TrainContext& c) {
-                            PpoVariant variant{"ppo_large", true};
-                            variant.vf_normalize = c.config.get_bool("ppo_large.vf_normalize");
-                            variant.obs_normalize = c.config.get_bool("ppo_large.obs_normalize");
-                            return std::make_unique<Ppo>(c, variant);
-                          },
-                          {},
-                          nullptr,
-                          1.1});
+  registry.add_algorithm({
+      .name = "ppo",
+      .description = "PPO, separate actor and critic MLPs (RLlib defaults but for 7 keys: README)",
+      .key_section = "ppo",
+      .declare_keys =
+          [](config::Schema& schema) {
+            declare_ppo_keys(schema);
+            // Off by default (RLlib has no value normalisation); mappo's is on. An ablation
+            // row of the README tests it on ppo alone.
+            declare_vf_normalize_key(schema, "ppo", false);
+            declare_obs_normalize_key(schema, "ppo");
+          },
+      .make =
+          [](const TrainContext& c) {
+            PpoVariant variant;
+            variant.vf_normalize = c.config.get_bool("ppo.vf_normalize");
+            variant.obs_normalize = c.config.get_bool("ppo.obs_normalize");
+            return std::make_unique<Ppo>(c, variant);
+          },
+      .relative_cost = 1.0,
+  });
+  registry.add_algorithm({
+      .name = "ppo-large",
+      .description = "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
+      .key_section = "ppo_large",
+      .declare_keys =
+          [](config::Schema& schema) {
+            // ppo's working defaults on the shared trunk, the critic's targets normalised
+            // so that the value loss at weight 1 does not swamp the policy's gradient in
+            // the trunk (README, "Why PPO stalled").
+            PpoConfig defaults;
+            defaults.hidden = {512, 512, 256};
+            declare_ppo_keys(schema, "ppo_large", defaults,
+                             "Hidden layer sizes of the trunk shared by actor and critic, "
+                             "comma-separated");
+            declare_vf_normalize_key(schema, "ppo_large", true);
+            declare_obs_normalize_key(schema, "ppo_large");
+          },
+      .make =
+          [](const TrainContext& c) {
+            PpoVariant variant{.section = "ppo_large", .shared_trunk = true};
+            variant.vf_normalize = c.config.get_bool("ppo_large.vf_normalize");
+            variant.obs_normalize = c.config.get_bool("ppo_large.obs_normalize");
+            return std::make_unique<Ppo>(c, variant);
+          },
+      .relative_cost = 1.1,
+  });
 }
 
 }  // namespace uavmarl

@@ -301,15 +301,15 @@ std::unique_ptr<Policy> PpoLstm::make_policy(bool stochastic) const {
 }
 
 void register_ppo_lstm(Registry& registry) {
-  registry.add_algorithm({"ppo-lstm",
-                          "PPO, dense trunk then an LSTM shared by the policy and value heads "
-                          "(RLlib use_lstm)",
-                          "ppo_lstm",
-                          declare_ppo_lstm_keys,
-                          [](const TrainContext& c) { return std::make_unique<PpoLstm>(c); },
-                          {},
-                          nullptr,
-                          1.9});
+  registry.add_algorithm({
+      .name = "ppo-lstm",
+      .description =
+          "PPO, dense trunk then an LSTM shared by the policy and value heads (RLlib use_lstm)",
+      .key_section = "ppo_lstm",
+      .declare_keys = declare_ppo_lstm_keys,
+      .make = [](const TrainContext& c) { return std::make_unique<PpoLstm>(c); },
+      .relative_cost = 1.9,
+  });
 }
 
 }  // namespace uavmarl

@@ -24,11 +24,12 @@ class GreedyPolicy final : public Policy {
 UAVMARL_PLUGIN_ENTRY {
   using namespace uavmarl;
   if (host_api_version == kPluginApiVersion) {
-    registry->add_policy(
-        {"greedy",
-         "central earliest-deadline dispatcher with full state (baseline)",
-         [](const PolicyContext& context) { return std::make_unique<GreedyPolicy>(context); },
-         {}});
+    registry->add_policy({
+        .name = "greedy",
+        .description = "central earliest-deadline dispatcher with full state (baseline)",
+        .make =
+            [](const PolicyContext& context) { return std::make_unique<GreedyPolicy>(context); },
+    });
   }
   return kPluginApiVersion;
 }

@@ -25,10 +25,11 @@ class RandomPolicy final : public Policy {
 UAVMARL_PLUGIN_ENTRY {
   using namespace uavmarl;
   if (host_api_version == kPluginApiVersion) {
-    registry->add_policy({"random",
-                          "uniform over the 5 actions (baseline)",
-                          [](const PolicyContext&) { return std::make_unique<RandomPolicy>(); },
-                          {}});
+    registry->add_policy({
+        .name = "random",
+        .description = "uniform over the 5 actions (baseline)",
+        .make = [](const PolicyContext&) { return std::make_unique<RandomPolicy>(); },
+    });
   }
   return kPluginApiVersion;
 }

@@ -13,14 +13,12 @@ namespace uavmarl {
 namespace {
 
 AlgorithmEntry entry_declaring(std::string section, std::string key) {
-  return {"demo",
-          "a demo",
-          std::move(section),
-          [key](config::Schema& schema) { schema.add(config::real_key(key, 1.0, "", "x")); },
-          nullptr,
-          {},
-          nullptr,
-          1.0};
+  return {.name = "demo",
+          .description = "a demo",
+          .key_section = std::move(section),
+          .declare_keys = [key](config::Schema& schema) {
+            schema.add(config::real_key(key, 1.0, "", "x"));
+          }};
 }
 
 std::string refusal(AlgorithmEntry entry) {

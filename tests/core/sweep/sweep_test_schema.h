@@ -26,9 +26,9 @@ inline config::Schema sweep_schema() {
 inline Registry& sweep_registry() {
   static Registry registry = [] {
     Registry r;
-    r.add_algorithm({"ppo", "PPO", "ppo", nullptr, nullptr, "built-in", nullptr, 1.0});
-    r.add_policy({"greedy", "greedy", nullptr, "built-in"});
-    r.add_policy({"random", "random", nullptr, "built-in"});
+    r.add_algorithm({.name = "ppo", .description = "PPO", .key_section = "ppo"});
+    r.add_policy({.name = "greedy", .description = "greedy"});
+    r.add_policy({.name = "random", .description = "random"});
     return r;
   }();
   return registry;

@@ -72,7 +72,7 @@ TEST(ThreadPlan, ImpalaAndAppoTakeActorThreadsOnlyWhenAsynchronous) {
 TEST(StartOrder, LearningCellsFirstLongestFirstTiesInIndexOrder) {
   Registry registry;
   register_builtin_algorithms(registry);
-  registry.add_policy({"greedy", "greedy", nullptr, "built-in"});
+  registry.add_policy({.name = "greedy", .description = "greedy"});
   config::Config base(testing::sweep_schema());
   const auto cell = [&](const std::string& algo, CellKind kind, int fleet, const char* steps) {
     SweepCell c(base);
