@@ -64,6 +64,19 @@ class Algorithm {
   virtual std::unique_ptr<Policy> make_policy(bool stochastic) const = 0;
 };
 
+// Every method of Algorithm as a final learner declares it (the built-ins' learners:
+// algorithms/ppo/ppo.h, ...), listed once beside the interface it overrides.
+#define UAVMARL_ALGORITHM_OVERRIDES                       \
+  IterationStats train_iteration() override;              \
+  std::vector<std::string> scalar_names() const override; \
+  void save(h5::Location group) const override;           \
+  void load(h5::Location group) override;                 \
+  void save_sampler(h5::Location group) const override;   \
+  void load_sampler(h5::Location group) override;         \
+  std::unique_ptr<Policy> make_policy(bool stochastic) const override
+
+// Every field but the name and description has a default, so a registration names the
+// fields it gives with designated initialisers and leaves out the rest.
 struct AlgorithmEntry {
   std::string name;
   std::string description;

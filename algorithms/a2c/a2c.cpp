@@ -3,9 +3,8 @@
 #include <algorithm>
 
 #include "algorithms/common/actor_critic.h"
+#include "algorithms/common/learner_checkpoint.h"
 #include "algorithms/common/net_policy.h"
-#include "core/checkpoint/parameter_io.h"
-#include "core/checkpoint/rng_io.h"
 #include "core/checkpoint/vec_env_state.h"
 #include "core/io/array.h"
 #include "core/io/group.h"
@@ -87,16 +86,10 @@ void A2c::learn(IterationStats& stats) {
 }
 
 void A2c::save(h5::Location group) const {
-  nn::save_parameters(h5::require_group(group, "parameters"), net_->params());
-  nn::save_adam_state(h5::require_group(group, "adam"), adam_);
-  save_rng(group, "rng_state", rng_);
+  save_learner_checkpoint(group, net_->params(), adam_, &rng_);
 }
 
-void A2c::load(h5::Location group) {
-  nn::load_parameters(h5::open_group(group, "parameters"), net_->params());
-  nn::load_adam_state(h5::open_group(group, "adam"), adam_);
-  load_rng(group, "rng_state", rng_);
-}
+void A2c::load(h5::Location group) { load_learner_checkpoint(group, net_->params(), adam_, &rng_); }
 
 void A2c::save_sampler(h5::Location group) const {
   save_vec_env_state(h5::require_group(group, "envs"), envs_);

@@ -28,13 +28,7 @@ class A2c final : public Algorithm {
  public:
   explicit A2c(const TrainContext& context);
 
-  IterationStats train_iteration() override;
-  std::vector<std::string> scalar_names() const override;
-  void save(h5::Location group) const override;
-  void load(h5::Location group) override;
-  void save_sampler(h5::Location group) const override;
-  void load_sampler(h5::Location group) override;
-  std::unique_ptr<Policy> make_policy(bool stochastic) const override;
+  UAVMARL_ALGORITHM_OVERRIDES;
 
   int64_t samples_per_iteration() const { return rollout_.samples(); }
 

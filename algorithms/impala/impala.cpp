@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "algorithms/common/learner_checkpoint.h"
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/vtrace.h"
 #include "algorithms/impala/impala_policy_loss.h"
-#include "core/checkpoint/parameter_io.h"
 #include "core/error.h"
 #include "core/io/attribute.h"
 #include "core/io/group.h"
@@ -211,16 +211,14 @@ void Impala::learn_fragment(const RolloutFragment& f, double inv_samples, LossSu
 }
 
 void Impala::save(h5::Location group) const {
-  nn::save_parameters(h5::require_group(group, "parameters"), net_.params());
-  nn::save_adam_state(h5::require_group(group, "adam"), adam_);
+  save_learner_checkpoint(group, net_.params(), adam_, nullptr);
   h5::write_int_attr(group, "weights_version", version_);
   h5::write_int_attr(group, "fragments_consumed", fragments_consumed_);
   loss_->save(group);
 }
 
 void Impala::load(h5::Location group) {
-  nn::load_parameters(h5::open_group(group, "parameters"), net_.params());
-  nn::load_adam_state(h5::open_group(group, "adam"), adam_);
+  load_learner_checkpoint(group, net_.params(), adam_, nullptr);
   version_ = h5::read_int_attr(group, "weights_version");
   fragments_consumed_ = h5::read_int_attr(group, "fragments_consumed");
   // Actors sample with the loaded weights. With broadcast_interval > 1 the run's last

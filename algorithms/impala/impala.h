@@ -54,13 +54,7 @@ class Impala final : public Algorithm {
                   std::unique_ptr<VtracePolicyLoss> policy_loss = nullptr);
   ~Impala() override;
 
-  IterationStats train_iteration() override;
-  std::vector<std::string> scalar_names() const override;
-  void save(h5::Location group) const override;
-  void load(h5::Location group) override;
-  void save_sampler(h5::Location group) const override;
-  void load_sampler(h5::Location group) override;
-  std::unique_ptr<Policy> make_policy(bool stochastic) const override;
+  UAVMARL_ALGORITHM_OVERRIDES;
 
   int fragments_per_batch() const { return batch_fragments_; }
   int64_t weights_version() const { return version_; }

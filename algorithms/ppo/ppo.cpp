@@ -7,13 +7,12 @@
 #include <tbb/parallel_for.h>
 
 #include "algorithms/common/actor_critic.h"
+#include "algorithms/common/learner_checkpoint.h"
 #include "algorithms/common/minibatch_parts.h"
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/normalizer_io.h"
 #include "algorithms/common/shared_trunk_net.h"
 #include "algorithms/ppo/ppo_loss.h"
-#include "core/checkpoint/parameter_io.h"
-#include "core/checkpoint/rng_io.h"
 #include "core/checkpoint/vec_env_state.h"
 #include "core/env/global_state.h"
 #include "core/error.h"
@@ -203,20 +202,16 @@ void Ppo::learn_minibatch(std::span<const int> indices, LearnTotals& totals) {
 }
 
 void Ppo::save(h5::Location group) const {
-  nn::save_parameters(h5::require_group(group, "parameters"), net_->params());
-  nn::save_adam_state(h5::require_group(group, "adam"), adam_);
-  save_rng(group, "rng_state", rng_);
+  save_learner_checkpoint(group, net_->params(), adam_, &rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
   save_value_norm(group, value_norm_);
   if (obs_norm_) save_obs_norm(group, *obs_norm_);
 }
 
 void Ppo::load(h5::Location group) {
-  nn::load_parameters(h5::open_group(group, "parameters"), net_->params());
+  load_learner_checkpoint(group, net_->params(), adam_, &rng_);
   for (size_t p = 1; p < parts_.size(); ++p)
     parts_[p].net().params().copy_values_from(net_->params());
-  nn::load_adam_state(h5::open_group(group, "adam"), adam_);
-  load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
   load_value_norm(group, value_norm_);  // ppo-large's checkpoints from before its default
   if (obs_norm_) load_obs_norm(group, *obs_norm_);

@@ -51,13 +51,7 @@ class Ppo final : public Algorithm {
  public:
   explicit Ppo(const TrainContext& context, const PpoVariant& variant = {});
 
-  IterationStats train_iteration() override;
-  std::vector<std::string> scalar_names() const override;
-  void save(h5::Location group) const override;
-  void load(h5::Location group) override;
-  void save_sampler(h5::Location group) const override;
-  void load_sampler(h5::Location group) override;
-  std::unique_ptr<Policy> make_policy(bool stochastic) const override;
+  UAVMARL_ALGORITHM_OVERRIDES;
 
   int fragment_length() const { return rollout_.fragment(); }
   int64_t samples_per_iteration() const { return rollout_.samples(); }

@@ -6,12 +6,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include "algorithms/common/learner_checkpoint.h"
 #include "algorithms/common/minibatch_parts.h"
 #include "algorithms/common/normalizer_io.h"
 #include "algorithms/ppo/ppo_loss.h"
 #include "algorithms/ppo_lstm/lstm_policy.h"
-#include "core/checkpoint/parameter_io.h"
-#include "core/checkpoint/rng_io.h"
 #include "core/checkpoint/vec_env_state.h"
 #include "core/error.h"
 #include "core/io/array.h"
@@ -257,19 +256,15 @@ void PpoLstm::learn_minibatch(std::span<const int> picked, RecurrentLossTerms& s
 }
 
 void PpoLstm::save(h5::Location group) const {
-  nn::save_parameters(h5::require_group(group, "parameters"), net_.params);
-  nn::save_adam_state(h5::require_group(group, "adam"), adam_);
-  save_rng(group, "rng_state", rng_);
+  save_learner_checkpoint(group, net_.params, adam_, &rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
   save_value_norm(group, value_norm_);
 }
 
 void PpoLstm::load(h5::Location group) {
-  nn::load_parameters(h5::open_group(group, "parameters"), net_.params);
+  load_learner_checkpoint(group, net_.params, adam_, &rng_);
   for (size_t p = 1; p < parts_.size(); ++p)
     parts_[p]->replica->params.copy_values_from(net_.params);
-  nn::load_adam_state(h5::open_group(group, "adam"), adam_);
-  load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
   load_value_norm(group, value_norm_);  // checkpoints from before its default too
 }

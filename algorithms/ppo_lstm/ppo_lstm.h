@@ -46,13 +46,7 @@ class PpoLstm final : public Algorithm, private RolloutModel {
  public:
   explicit PpoLstm(const TrainContext& context);
 
-  IterationStats train_iteration() override;
-  std::vector<std::string> scalar_names() const override;
-  void save(h5::Location group) const override;
-  void load(h5::Location group) override;
-  void save_sampler(h5::Location group) const override;
-  void load_sampler(h5::Location group) override;
-  std::unique_ptr<Policy> make_policy(bool stochastic) const override;
+  UAVMARL_ALGORITHM_OVERRIDES;
 
   // The first half of an iteration, sampling and advantages, apart for tests.
   void collect(IterationStats& stats);
