@@ -7,6 +7,7 @@
 #include "core/io/attribute.h"
 #include "core/io/dataset.h"
 #include "core/io/group.h"
+#include "core/io/row_columns.h"
 #include "core/io/table_io.h"
 
 namespace uavmarl {
@@ -68,56 +69,41 @@ void write_summary(h5::File& file, const EvaluationResult& result, const EvalDes
   }
 }
 
-h5::Table task_table(const std::vector<TaskRecord>& tasks) {
-  h5::Table table;
-  auto& id = table.add_column<int32_t>("id");
-  auto& source = table.add_column<int32_t>("source");
-  auto& target = table.add_column<int32_t>("target");
-  auto& urgency = table.add_column<int8_t>("urgency");
-  auto& restock = table.add_column<bool>("restock");
-  auto& created = table.add_column<int32_t>("created");
-  auto& deadline = table.add_column<int32_t>("deadline");
-  auto& picked_up = table.add_column<int32_t>("picked_up");
-  auto& delivered = table.add_column<int32_t>("delivered");
-  auto& holder = table.add_column<int32_t>("holder");
-  for (const TaskRecord& t : tasks) {
-    id.push_back(t.id);
-    source.push_back(t.source_depot);
-    target.push_back(t.target_clinic);
-    urgency.push_back(static_cast<int8_t>(t.urgency));
-    restock.push_back(t.restock);
-    created.push_back(t.created_step);
-    deadline.push_back(t.deadline_step);
-    picked_up.push_back(t.picked_up_step);
-    delivered.push_back(t.delivered_step);
-    holder.push_back(t.holder);
-  }
-  return table;
+// The columns a task table shares, of a recorded task (TaskRecord) or an active one (Task):
+// both structs name these fields alike.
+template <class AnyTask>
+h5::RowColumns<AnyTask> task_columns() {
+  return h5::RowColumns<AnyTask>()
+      .template add<int32_t>("id", "sequential within the episode, in creation order", &AnyTask::id)
+      .template add<int32_t>("source", "index of the depot it is fetched from",
+                             &AnyTask::source_depot)
+      .template add<int32_t>("target", "index of the clinic it is bound for",
+                             &AnyTask::target_clinic)
+      .template add<int8_t>("urgency", "0 critical, 1 urgent, 2 standard", &AnyTask::urgency)
+      .template add<bool>("restock", "raised by a clinic, no patient", &AnyTask::restock)
+      .template add<int32_t>("created", "step it was created in", &AnyTask::created_step)
+      .template add<int32_t>("deadline", "step it is due by", &AnyTask::deadline_step);
 }
 
-h5::Table active_task_table(const std::vector<Task>& tasks) {
-  h5::Table table;
-  auto& id = table.add_column<int32_t>("id");
-  auto& source = table.add_column<int32_t>("source");
-  auto& target = table.add_column<int32_t>("target");
-  auto& urgency = table.add_column<int8_t>("urgency");
-  auto& restock = table.add_column<bool>("restock");
-  auto& created = table.add_column<int32_t>("created");
-  auto& deadline = table.add_column<int32_t>("deadline");
-  auto& holder = table.add_column<int32_t>("holder");
-  auto& late = table.add_column<bool>("late");
-  for (const Task& t : tasks) {
-    id.push_back(t.id);
-    source.push_back(t.source_depot);
-    target.push_back(t.target_clinic);
-    urgency.push_back(static_cast<int8_t>(t.urgency));
-    restock.push_back(t.restock);
-    created.push_back(t.created_step);
-    deadline.push_back(t.deadline_step);
-    holder.push_back(t.holder);
-    late.push_back(t.late);
-  }
-  return table;
+// /eval/trajectories/<episode>/tasks: every task of the episode.
+const h5::RowColumns<TaskRecord>& recorded_task_columns() {
+  static const h5::RowColumns<TaskRecord> columns =
+      task_columns<TaskRecord>()
+          .add<int32_t>("picked_up", "step it was picked up in, -1 never",
+                        &TaskRecord::picked_up_step)
+          .add<int32_t>("delivered", "step it was delivered in, -1 never",
+                        &TaskRecord::delivered_step)
+          .add<int32_t>("holder", "UAV that picked it up, -1 never", &TaskRecord::holder);
+  return columns;
+}
+
+// /eval/trajectories/<episode>/final_state/tasks: the tasks still active after the last step.
+const h5::RowColumns<Task>& active_task_columns() {
+  static const h5::RowColumns<Task> columns =
+      task_columns<Task>()
+          .add<int32_t>("holder", "UAV holding it, -1 while pending", &Task::holder)
+          .add<bool>("late", "held past its deadline", &Task::late);
+  return columns;
 }
 
 std::string reward_row_names() {
@@ -147,7 +133,7 @@ void write_final_state(const h5::Group& trajectory_group, const Trajectory& traj
   h5::write_array<uint8_t>(group, "grounded", std::span<const uint8_t>(f.grounded), {fleet});
   h5::write_array<float>(group, "inventory", std::span<const float>(f.inventory),
                          {static_cast<hsize_t>(trajectory.clinics)});
-  h5::write_table(group, "tasks", active_task_table(f.tasks));
+  h5::write_table(group, "tasks", active_task_columns().table(f.tasks));
 }
 
 void write_trajectory(h5::File& file, const Trajectory& trajectory) {
@@ -178,7 +164,7 @@ void write_trajectory(h5::File& file, const Trajectory& trajectory) {
   h5::write_array<float>(group, "reward_rows", std::span<const float>(trajectory.reward_rows),
                          {steps, fleet, static_cast<hsize_t>(kRewardRowCount)});
   h5::write_string_attr(h5::open_dataset(group, "reward_rows"), "rows", reward_row_names());
-  h5::write_table(group, "tasks", task_table(trajectory.tasks));
+  h5::write_table(group, "tasks", recorded_task_columns().table(trajectory.tasks));
   write_final_state(group, trajectory);
 }
 

@@ -2,26 +2,22 @@
 
 #include "core/io/attribute.h"
 #include "core/io/group.h"
+#include "core/io/row_columns.h"
 #include "core/io/table_io.h"
 
 namespace uavmarl {
 namespace {
 
-h5::Table facility_table(const std::vector<Facility>& facilities) {
-  h5::Table table;
-  auto& name = table.add_column<std::string>("name");
-  auto& lat = table.add_column<double>("lat");
-  auto& lon = table.add_column<double>("lon");
-  auto& x = table.add_column<int32_t>("x");
-  auto& y = table.add_column<int32_t>("y");
-  for (const Facility& f : facilities) {
-    name.push_back(f.name);
-    lat.push_back(f.lat);
-    lon.push_back(f.lon);
-    x.push_back(f.cell.x);
-    y.push_back(f.cell.y);
-  }
-  return table;
+// /scenario/depots and /scenario/clinics, which add source_depot.
+const h5::RowColumns<Facility>& facility_columns() {
+  static const h5::RowColumns<Facility> columns =
+      h5::RowColumns<Facility>()
+          .add<std::string>("name", "as in the scenario file", &Facility::name)
+          .add<double>("lat", "latitude, degrees", &Facility::lat)
+          .add<double>("lon", "longitude, degrees", &Facility::lon)
+          .add<int32_t>("x", "grid cell column", [](const Facility& f) { return f.cell.x; })
+          .add<int32_t>("y", "grid cell row", [](const Facility& f) { return f.cell.y; });
+  return columns;
 }
 
 }  // namespace
@@ -32,9 +28,9 @@ void write_scenario(h5::File& file, const Scenario& scenario) {
   h5::write_int_attr(group, "grid_height", scenario.height());
   h5::write_double_attr(group, "cell_m", scenario.cell_m());
   h5::write_string_attr(group, "source", scenario.origin());
-  h5::write_table(group, "depots", facility_table(scenario.depots()));
-  h5::Table clinics = facility_table(scenario.clinics());
-  auto& source = clinics.add_column<int32_t>("source_depot");
+  h5::write_table(group, "depots", facility_columns().table(scenario.depots()));
+  h5::Table clinics = facility_columns().table(scenario.clinics());
+  auto& source = clinics.add_column<int32_t>("source_depot");  // the depot that restocks it
   for (int c = 0; c < static_cast<int>(scenario.clinics().size()); ++c) {
     source.push_back(scenario.source_depot(c));
   }
