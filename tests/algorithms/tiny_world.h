@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/io/attribute.h"
 #include "core/io/file.h"
@@ -50,11 +51,15 @@ inline void train_on_one_and_two_threads(const ScratchDir& dir, const std::strin
 }
 
 // The learning curves of DIR/t1.h5 and DIR/t2.h5 (the same run on 1 and 2 threads) agree
-// bit for bit in the return and the losses, over ROWS rows.
-inline void expect_same_curve_bits(const ScratchDir& dir, size_t rows) {
+// bit for bit in the return, the losses and MORE_FIELDS, over ROWS rows.
+inline void expect_same_curve_bits(const ScratchDir& dir, size_t rows,
+                                   const std::vector<std::string>& more_fields = {}) {
   auto one = h5::File::open_read_only(dir.file("t1.h5"));
   auto two = h5::File::open_read_only(dir.file("t2.h5"));
-  for (const char* field : {"episode_return_mean", "policy_loss", "value_loss", "kl", "entropy"}) {
+  std::vector<std::string> fields = {"episode_return_mean", "policy_loss", "value_loss", "kl",
+                                     "entropy"};
+  fields.insert(fields.end(), more_fields.begin(), more_fields.end());
+  for (const std::string& field : fields) {
     const auto a = h5::read_column<double>(one, "train/curve", field);
     const auto b = h5::read_column<double>(two, "train/curve", field);
     ASSERT_EQ(a.size(), rows) << field;

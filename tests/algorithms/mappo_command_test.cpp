@@ -1,8 +1,6 @@
-// MAPPO learns the tiny world (10 x 10 cells, 2 UAVs, 1 depot, 2 clinics, 5 deliveries to
-// finish) with PPO's tiny-world settings: after 120,000 environment steps its greedy
-// evaluation must beat the random policy clearly in return and success (fixed seeds, no
-// wall time). Its checkpoint is a policy on the actor alone: `uavmarl eval --checkpoint`
-// repeats the final evaluation, and the normaliser's moments are in the file.
+// mappo's commands on the tiny world (its learning: learning_test.cpp): `train` writes a
+// file whose checkpoint is a policy on the actor alone, which `eval --checkpoint` plays,
+// and a run without value-target normalisation works too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,25 +20,6 @@ using test::kTinyWorld;
 const std::string kTinyMappo =
     " --algo mappo --mappo.lr 1e-3 --mappo.hidden 64,64 --mappo.num_epochs 8 "
     "--mappo.train_batch_size 2000 --train.workers 4 --quiet --seed 5";
-
-TEST(MappoLearning, BeatsRandomClearlyOnTheTinyWorld) {
-  test::ScratchDir dir;
-  const test::VersusRandom v =
-      test::train_versus_random(dir, kTinyMappo + " --train.env_steps 120000");
-  // Random play earns about -290 and never succeeds; greedy about +290 with 100%.
-  EXPECT_GT(v.learned_return, v.random_return + 300.0)
-      << v.learned_return << " vs " << v.random_return;
-  EXPECT_GT(v.learned_success, v.random_success + 0.5)
-      << v.learned_success << " vs " << v.random_success;
-
-  auto file = h5::File::open_read_only(dir.file("learned.h5"));
-  EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "mappo");
-  EXPECT_EQ(h5::table_rows(file, "train/curve"), 60u);  // 120000 / 2000 per iteration
-  const auto algorithm = h5::open_group(file, "train/checkpoint");
-  EXPECT_EQ(h5::read_double_attr(algorithm, "value_norm_count"), 120000.0 * 2);  // agent steps
-
-  test::expect_checkpoint_repeats_its_evaluation(dir, "learned.h5", 200);
-}
 
 TEST(MappoCommand, TrainWritesAFileAndEvalCheckpointPlaysIt) {
   test::ScratchDir dir;

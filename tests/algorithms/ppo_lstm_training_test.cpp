@@ -1,15 +1,6 @@
-// ppo-lstm learns the tiny world (10 x 10 cells, 2 UAVs, 1 depot, 2 clinics, 5 deliveries
-// to finish). Settings: ppo's learning-test settings (lr 1e-3, 8 epochs, batches of 2000
-// environment steps, 4 workers, seed 5) with a small recurrent net, trunk 32 then 16
-// LSTM cells, for 400,000 environment steps, on ppo-lstm's defaults: the critic shares the
-// trunk and the LSTM with the actor (RLlib's LSTM wrapper), so its targets are normalised
-// (ppo_lstm.vf_normalize); without that the value gradient of raw returns swamped the
-// policy's unless the value loss was weighted down to 0.01. With these settings seeds
-// 1, 2, 3, 5 and 8 all reached 100% success and returns of 315-329 (random play: about
-// -290, never a success). The margins asked here, +400 in return and +0.75 in success,
-// leave room for all of them.
-// And a seeded run is a pure function of its configuration: the same learning curve bits
-// with 1 and 2 threads; `eval --checkpoint` rebuilds the recurrent policy from the file.
+// ppo-lstm on the tiny world beyond what every learner must do (learning_test.cpp, where
+// its settings are explained): its checkpoint refused for another fleet, its value-target
+// normalisation, a checkpoint from before that, bad keys.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -37,46 +28,18 @@ double summary(const std::string& path, const std::string& attr) {
   return h5::read_double_attr(h5::open_group(file, "eval/summary"), attr);
 }
 
-TEST(PpoLstmLearning, BeatsRandomClearlyOnTheTinyWorld) {
+// Another fleet size changes the observation: a checkpoint is refused, naming the key.
+TEST(PpoLstmCheckpoint, OfAnotherFleetSizeIsRefused) {
   test::ScratchDir dir;
-  const auto trained = test::run_uavmarl("train " + kTinyWorld + kTinyLstm +
-                                             " --train.env_steps 400000 --episodes 200 --out "
-                                             "lstm.h5",
-                                         dir.path());
-  ASSERT_EQ(trained.exit_code, 0) << trained.output;
-  const auto random = test::run_uavmarl(
-      "eval " + kTinyWorld + " --policy random --episodes 200 --seed 5 --quiet --out random.h5",
+  const auto trained = test::run_uavmarl(
+      "train " + kTinyWorld + kTinyLstm + " --train.env_steps 2000 --episodes 2 --out lstm.h5",
       dir.path());
-  ASSERT_EQ(random.exit_code, 0) << random.output;
-
-  const double lstm_return = summary(dir.file("lstm.h5"), "episode_return_mean");
-  const double random_return = summary(dir.file("random.h5"), "episode_return_mean");
-  const double lstm_success = summary(dir.file("lstm.h5"), "success_mean");
-  const double random_success = summary(dir.file("random.h5"), "success_mean");
-  EXPECT_GT(lstm_return, random_return + 400.0) << lstm_return << " vs " << random_return;
-  EXPECT_GT(lstm_success, random_success + 0.75) << lstm_success << " vs " << random_success;
-
-  auto file = h5::File::open_read_only(dir.file("lstm.h5"));
-  EXPECT_EQ(h5::table_rows(file, "train/curve"), 200u);  // 400000 / 2000 per iteration
-  EXPECT_TRUE(h5::exists(file, "train/checkpoint/parameters/lstm/weight_hh"));
-  EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "ppo-lstm");
-
-  // eval --checkpoint rebuilds the policy from the file and repeats the final evaluation.
-  test::expect_checkpoint_repeats_its_evaluation(dir, "lstm.h5", 200);
-
-  // Another fleet size changes the observation: refused, naming the key.
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
   const auto other_fleet = test::run_uavmarl(
       "eval --checkpoint lstm.h5 " + kTinyWorld + " --fleet 3 --quiet --out x.h5", dir.path());
   EXPECT_EQ(other_fleet.exit_code, 2);
   EXPECT_NE(other_fleet.output.find("fleet.size = 2 (here: 3)"), std::string::npos)
       << other_fleet.output;
-}
-
-TEST(PpoLstmLearning, SameSeedSameCurveWithOneOrTwoThreads) {
-  test::ScratchDir dir;
-  test::train_on_one_and_two_threads(
-      dir, kTinyWorld + kTinyLstm + " --train.env_steps 8000 --episodes 5");
-  test::expect_same_curve_bits(dir, 4);
 }
 
 // ppo_lstm.vf_normalize (on by default): on, the checkpoint keeps the value targets'

@@ -1,7 +1,6 @@
-// PPO learns the tiny world (10 x 10 cells, 2 UAVs, 1 depot, 2 clinics, 5 deliveries to
-// finish): after 120,000 environment steps its greedy-action evaluation must beat the
-// random policy by a wide margin in both return and success. And a seeded run is a pure
-// function of its configuration: the same learning curve bits with 1 and 2 threads.
+// PPO's own behaviour on the tiny world beyond what every learner must do (learning_test.cpp:
+// it learns, and its runs repeat on any thread count): its checkpoints refused where they
+// do not fit, value and observation normalisation, an interrupted run, bad keys.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -28,43 +27,25 @@ double summary(const std::string& path, const std::string& attr) {
   return test::eval_summary(path, attr);
 }
 
-TEST(PpoLearning, BeatsRandomClearlyOnTheTinyWorld) {
+// A checkpoint is refused, exit 2, for another fleet size (saying how to fit it), for an
+// observation key that changes no size at all, from a file without one, and truncated.
+TEST(PpoCheckpoint, RefusesAnotherWorldAMissingCheckpointAndATruncatedFile) {
   test::ScratchDir dir;
   const auto trained = test::run_uavmarl(
-      "train " + kTinyWorld + kTinyPpo + " --train.env_steps 120000 --episodes 200 --out ppo.h5",
+      "train " + kTinyWorld + kTinyPpo + " --train.env_steps 2000 --episodes 2 --out ppo.h5",
       dir.path());
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
   const auto random = test::run_uavmarl(
-      "eval " + kTinyWorld + " --policy random --episodes 200 --seed 5 --quiet --out random.h5",
+      "eval " + kTinyWorld + " --policy random --episodes 2 --seed 5 --quiet --out random.h5",
       dir.path());
   ASSERT_EQ(random.exit_code, 0) << random.output;
 
-  const double ppo_return = summary(dir.file("ppo.h5"), "episode_return_mean");
-  const double random_return = summary(dir.file("random.h5"), "episode_return_mean");
-  const double ppo_success = summary(dir.file("ppo.h5"), "success_mean");
-  const double random_success = summary(dir.file("random.h5"), "success_mean");
-  // Random play earns about -290 and never succeeds; greedy earns about +290 with 100%.
-  // Margins: PPO must gain at least 300 in return and reach 50% success.
-  EXPECT_GT(ppo_return, random_return + 300.0) << ppo_return << " vs " << random_return;
-  EXPECT_GT(ppo_success, random_success + 0.5) << ppo_success << " vs " << random_success;
-
-  auto file = h5::File::open_read_only(dir.file("ppo.h5"));
-  EXPECT_EQ(h5::table_rows(file, "train/curve"), 60u);  // 120000 / 2000 per iteration
-  EXPECT_TRUE(h5::exists(file, "train/checkpoint/parameters"));
-  EXPECT_EQ(h5::read_string_attr(file, "algorithm"), "ppo");
-
-  // eval --checkpoint rebuilds the policy from the file and repeats the final evaluation.
-  test::expect_checkpoint_repeats_its_evaluation(dir, "ppo.h5", 200);
-
-  // Bad checkpoints: another fleet size, a file without a checkpoint, a truncated file.
   const auto other_fleet = test::run_uavmarl(
       "eval --checkpoint ppo.h5 " + kTinyWorld + " --fleet 3 --quiet --out x.h5", dir.path());
   EXPECT_EQ(other_fleet.exit_code, 2);
-  EXPECT_NE(other_fleet.output.find("was trained with fleet.size = 2 (here: 3)"),
-            std::string::npos)
-      << other_fleet.output;  // and says how to fit it
+  EXPECT_NE(other_fleet.output.find("was trained with fleet.size = 2 (here: 3)"), std::string::npos)
+      << other_fleet.output;
   EXPECT_NE(other_fleet.output.find("--fleet.size 2"), std::string::npos) << other_fleet.output;
-  // An observation key that changes no size at all is refused just the same.
   const auto other_unit = test::run_uavmarl(
       "eval --checkpoint ppo.h5 " + kTinyWorld + " --obs.offsets steps --quiet --out w.h5",
       dir.path());
@@ -81,13 +62,6 @@ TEST(PpoLearning, BeatsRandomClearlyOnTheTinyWorld) {
       "eval --checkpoint ppo.h5 " + kTinyWorld + " --quiet --out z.h5", dir.path());
   EXPECT_EQ(truncated.exit_code, 2);
   EXPECT_NE(truncated.output.find("ppo.h5"), std::string::npos) << truncated.output;
-}
-
-TEST(PpoLearning, SameSeedSameCurveWithOneOrTwoThreads) {
-  test::ScratchDir dir;
-  test::train_on_one_and_two_threads(
-      dir, kTinyWorld + kTinyPpo + " --train.env_steps 8000 --episodes 5");
-  test::expect_same_curve_bits(dir, 4);
 }
 
 // ppo.vf_normalize (off by default, as in RLlib): on, the critic's targets are normalised
