@@ -64,8 +64,9 @@ class Algorithm {
   virtual std::unique_ptr<Policy> make_policy(bool stochastic) const = 0;
 };
 
-// Every method of Algorithm as a final learner declares it (the built-ins' learners:
-// algorithms/ppo/ppo.h, ...), listed once beside the interface it overrides.
+// The declarations of a learner that overrides every method above (ppo.h, ppo_lstm.h,
+// a2c.h, impala.h under algorithms/): one list beside the interface, not seven lines in
+// each learner's header.
 #define UAVMARL_ALGORITHM_OVERRIDES                       \
   IterationStats train_iteration() override;              \
   std::vector<std::string> scalar_names() const override; \
