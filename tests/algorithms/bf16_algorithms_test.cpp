@@ -11,6 +11,7 @@
 // Where the CPU cannot run bf16 every case is skipped with the reason.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 #include "core/io/attribute.h"
@@ -35,6 +36,10 @@ struct Learner {
   int learn_episodes;       // and its final evaluation's episodes
   double return_margin, success_margin;
 };
+
+// The learner's name where gtest would print its bytes (and ctest put them in the test's
+// name, changing from build to build).
+void PrintTo(const Learner& learner, std::ostream* out) { *out << learner.name; }
 
 std::string tiny_ppo(const std::string& algo, const std::string& section) {
   return " --algo " + algo + " --" + section + ".lr 1e-3 --" + section + ".hidden 64,64 --" +

@@ -32,6 +32,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ struct Learner {
   size_t thread_rows;      // and its iterations
   std::vector<std::string> thread_fields;  // curve fields compared beyond the losses
 };
+
+// The learner's name where gtest would print its bytes (and ctest put them in the test's
+// name, changing from build to build).
+void PrintTo(const Learner& learner, std::ostream* out) { *out << learner.name; }
 
 std::string tiny_ppo(const std::string& section) {
   return " --" + section + ".lr 1e-3 --" + section + ".hidden 64,64 --" + section +
