@@ -92,11 +92,8 @@ class Bf16Matrix {
 };
 
 // Batches of at most this many columns stay fp32 in a bf16 layer (Dense, Lstm): acting for
-// 8 UAVs, and any batch where rounding W to bf16 costs more than bf16 saves. The paper's
-// actor (48 -> 512-256-128 -> 5), its four forward products, one thread, Xeon with AMX,
-// medians of 7 in one run on a loaded machine: batch 8: f32 49 us, bf16 102 us (62 us even
-// with W already in bf16); batch 16: f32 117 us, bf16 121 us; batch 32: f32 313 us, bf16
-// 166 us.
+// 8 UAVs, and any batch where rounding W to bf16 costs more than bf16 saves (the timings:
+// experiments/speed/fp32_max_batch.md).
 constexpr Index kFp32MaxBatch = 16;
 
 // Whether a layer of PRECISION multiplies a batch of COLUMNS columns in bf16.

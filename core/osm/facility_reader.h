@@ -2,8 +2,8 @@
 // (core/osm/OSM.md): `.osm` XML, `.osm.pbf` (zlib or lz4 blocks), `.osm.gz`, `.osm.bz2`.
 //
 // One read, as libosmium streams a sorted extract (nodes, then ways, then relations; every
-// extract from osmium-tool or the usual download sites is): XML parsing is the cost (about
-// 2 s per million nodes here, PBF a tenth of it), so the file is read only once.
+// extract from osmium-tool or the usual download sites is): XML parsing is the cost
+// (core/osm/OSM.md, section 8), so the file is read only once.
 // - Nodes: facility nodes, and the locations of the nodes within kOutlineMargin_m of the
 //   grid's box (a facility's outline reaches at most that far past its centroid); memory
 //   follows the area around the grid, not the extract.
