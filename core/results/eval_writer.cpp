@@ -13,45 +13,57 @@
 namespace uavmarl {
 namespace {
 
+// One row of /eval/episodes: the episode and, when the evaluation computed them, its
+// mission bound.
+struct EpisodeRow {
+  int32_t index = 0;
+  const EpisodeMetrics* metrics = nullptr;
+  const MissionBound* bound = nullptr;
+};
+
+// /eval/episodes: the episode's index and seed, every metric of core/eval/episode_columns.h
+// (flags as bools, counts as int64, the rest as float64), then the mission bound's columns
+// where there are bounds. The metrics name their meanings in core/env/RULES.md section 8.
+h5::RowColumns<EpisodeRow> episode_columns(int fleet_size, bool with_bounds) {
+  h5::RowColumns<EpisodeRow> columns;
+  columns.add<int32_t>("episode", "index in the evaluation", &EpisodeRow::index)
+      .add<std::string>("seed", "the episode's seed, all 64 bits as text",
+                        [](const EpisodeRow& row) { return std::to_string(row.metrics->seed); });
+  for (const MetricColumn& metric : episode_metric_columns()) {
+    const auto value = [metric, fleet_size](const EpisodeRow& row) {
+      return metric.value(*row.metrics, fleet_size);
+    };
+    switch (metric.kind) {
+      case MetricKind::kFlag:
+        columns.add<bool>(metric.name, "an episode metric, 1 or 0",
+                          [value](const EpisodeRow& row) { return value(row) != 0.0; });
+        break;
+      case MetricKind::kCount:
+        columns.add<int64_t>(metric.name, "an episode metric, a count", value);
+        break;
+      case MetricKind::kReal:
+        columns.add<double>(metric.name, "an episode metric", value);
+        break;
+    }
+  }
+  if (with_bounds) {
+    for (const BoundColumn& bound : mission_bound_columns()) {
+      columns.add<double>(
+          bound.name, "the mission's lower bound (core/eval/mission_bound.h)",
+          [bound](const EpisodeRow& row) { return bound.value(*row.metrics, *row.bound); });
+    }
+  }
+  return columns;
+}
+
 h5::Table episodes_table(const EvaluationResult& result, int fleet_size) {
-  const std::vector<EpisodeMetrics>& episodes = result.episodes;
-  h5::Table table;
-  auto& index = table.add_column<int32_t>("episode");
-  auto& seed = table.add_column<std::string>("seed");  // full 64 bits, as text
-  for (size_t e = 0; e < episodes.size(); ++e) {
-    index.push_back(static_cast<int32_t>(e));
-    seed.push_back(std::to_string(episodes[e].seed));
+  const bool with_bounds = result.bounds.size() == result.episodes.size();
+  std::vector<EpisodeRow> rows(result.episodes.size());
+  for (size_t e = 0; e < rows.size(); ++e) {
+    rows[e] = {static_cast<int32_t>(e), &result.episodes[e],
+               with_bounds ? &result.bounds[e] : nullptr};
   }
-  for (const MetricColumn& column : episode_metric_columns()) {
-    switch (column.kind) {
-      case MetricKind::kFlag: {
-        auto& values = table.add_column<bool>(column.name);
-        for (const auto& m : episodes) values.push_back(column.value(m, fleet_size) != 0.0);
-        break;
-      }
-      case MetricKind::kCount: {
-        auto& values = table.add_column<int64_t>(column.name);
-        for (const auto& m : episodes) {
-          values.push_back(static_cast<int64_t>(column.value(m, fleet_size)));
-        }
-        break;
-      }
-      case MetricKind::kReal: {
-        auto& values = table.add_column<double>(column.name);
-        for (const auto& m : episodes) values.push_back(column.value(m, fleet_size));
-        break;
-      }
-    }
-  }
-  if (result.bounds.size() == episodes.size()) {
-    for (const BoundColumn& column : mission_bound_columns()) {
-      auto& values = table.add_column<double>(column.name);
-      for (size_t e = 0; e < episodes.size(); ++e) {
-        values.push_back(column.value(episodes[e], result.bounds[e]));
-      }
-    }
-  }
-  return table;
+  return episode_columns(fleet_size, with_bounds).table(rows);
 }
 
 void write_summary(h5::File& file, const EvaluationResult& result, const EvalDescription& what) {
