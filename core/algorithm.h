@@ -64,24 +64,36 @@ class Algorithm {
   virtual std::unique_ptr<Policy> make_policy(bool stochastic) const = 0;
 };
 
+// The declarations of a learner that overrides every method above (ppo.h, ppo_lstm.h,
+// a2c.h, impala.h under algorithms/): one list beside the interface, not seven lines in
+// each learner's header.
+#define UAVMARL_ALGORITHM_OVERRIDES                       \
+  IterationStats train_iteration() override;              \
+  std::vector<std::string> scalar_names() const override; \
+  void save(h5::Location group) const override;           \
+  void load(h5::Location group) override;                 \
+  void save_sampler(h5::Location group) const override;   \
+  void load_sampler(h5::Location group) override;         \
+  std::unique_ptr<Policy> make_policy(bool stochastic) const override
+
+// Every field but the name and description has a default, so a registration names the
+// fields it gives with designated initialisers and leaves out the rest.
 struct AlgorithmEntry {
   std::string name;
   std::string description;
   // The section of the algorithm's own keys ("ppo_lstm" for ppo-lstm): every key
   // declare_keys declares is SECTION.key, so tuning one algorithm never changes another.
-  std::string key_section;
-  std::function<void(config::Schema&)> declare_keys;
-  std::function<std::unique_ptr<Algorithm>(const TrainContext&)> make;
-  std::string origin;
+  std::string key_section = {};
+  std::function<void(config::Schema&)> declare_keys = nullptr;
+  std::function<std::unique_ptr<Algorithm>(const TrainContext&)> make = nullptr;
+  std::string origin = {};  // set by the registry: "built-in" or the plug-in's path
   // The OS threads beyond its caller's that a run of CONFIG starts when TrainContext::threads
   // is THREADS (at most THREADS - 1); empty: none, all its parallel work is TBB tasks. A
   // sweep takes them off the threads of its shared arena, so that they never oversubscribe.
-  std::function<int(const config::Config& config, int threads)> extra_threads;
+  std::function<int(const config::Config& config, int threads)> extra_threads = nullptr;
   // Its training time per agent step relative to ppo's, about: for a sweep to start its
-  // longest cells first. The built-ins' are the training times of the paper-quick
-  // learning-curve sweep's cells with their current defaults (README, "Sweeps: one arena
-  // for every cell"): ppo 23.1 s, ppo-large 25.3 s, ppo-lstm 42.9 s, a2c 7.3 s, appo 7.0 s,
-  // impala 6.1 s, mappo 26.8 s for 200 k agent steps. Never changes a result.
+  // longest cells first. Never changes a result. The built-ins' figures and how they were
+  // measured: algorithms/README.md, "Relative training costs".
   double relative_cost = 1.0;
 };
 

@@ -7,13 +7,12 @@
 #include <tbb/parallel_for.h>
 
 #include "algorithms/common/actor_critic.h"
+#include "algorithms/common/learner_checkpoint.h"
 #include "algorithms/common/minibatch_parts.h"
 #include "algorithms/common/net_policy.h"
 #include "algorithms/common/normalizer_io.h"
 #include "algorithms/common/shared_trunk_net.h"
 #include "algorithms/ppo/ppo_loss.h"
-#include "core/checkpoint/parameter_io.h"
-#include "core/checkpoint/rng_io.h"
 #include "core/checkpoint/vec_env_state.h"
 #include "core/env/global_state.h"
 #include "core/error.h"
@@ -203,20 +202,16 @@ void Ppo::learn_minibatch(std::span<const int> indices, LearnTotals& totals) {
 }
 
 void Ppo::save(h5::Location group) const {
-  nn::save_parameters(h5::require_group(group, "parameters"), net_->params());
-  nn::save_adam_state(h5::require_group(group, "adam"), adam_);
-  save_rng(group, "rng_state", rng_);
+  save_learner_checkpoint(group, net_->params(), adam_, &rng_);
   h5::write_double_attr(group, "kl_coeff", kl_coeff_);
   save_value_norm(group, value_norm_);
   if (obs_norm_) save_obs_norm(group, *obs_norm_);
 }
 
 void Ppo::load(h5::Location group) {
-  nn::load_parameters(h5::open_group(group, "parameters"), net_->params());
+  load_learner_checkpoint(group, net_->params(), adam_, &rng_);
   for (size_t p = 1; p < parts_.size(); ++p)
     parts_[p].net().params().copy_values_from(net_->params());
-  nn::load_adam_state(h5::open_group(group, "adam"), adam_);
-  load_rng(group, "rng_state", rng_);
   kl_coeff_ = h5::read_double_attr(group, "kl_coeff");
   load_value_norm(group, value_norm_);  // ppo-large's checkpoints from before its default
   if (obs_norm_) load_obs_norm(group, *obs_norm_);
@@ -239,51 +234,53 @@ std::unique_ptr<Policy> Ppo::make_policy(bool stochastic) const {
 }
 
 void register_ppo(Registry& registry) {
-  registry.add_algorithm(
-      {"ppo",
-       "PPO, separate actor and critic MLPs (RLlib defaults but for 7 keys: README)",
-       "ppo",
-       [](config::Schema& schema) {
-         declare_ppo_keys(schema);
-         // Off by default (RLlib has no value normalisation); mappo's is on. An ablation
-         // row of the README tests it on ppo alone.
-         declare_vf_normalize_key(schema, "ppo", false);
-         declare_obs_normalize_key(schema, "ppo");
-       },
-       [](const TrainContext& c) {
-         PpoVariant variant;
-         variant.vf_normalize = c.config.get_bool("ppo.vf_normalize");
-         variant.obs_normalize = c.config.get_bool("ppo.obs_normalize");
-         return std::make_unique<Ppo>(c, variant);
-       },
-       {},
-       nullptr,
-       1.0});
-  registry.add_algorithm({"ppo-large",
-                          "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
-                          "ppo_large",
-                          [](config::Schema& schema) {
-                            // ppo's working defaults on the shared trunk, the critic's
-                            // targets normalised so that the value loss at weight 1 does
-                            // not swamp the policy's gradient in the trunk (README, "Why
-                            // PPO stalled").
-                            PpoConfig defaults;
-                            defaults.hidden = {512, 512, 256};
-                            declare_ppo_keys(schema, "ppo_large", defaults,
-                                             "Hidden layer sizes of the trunk shared by actor "
-                                             "and critic, comma-separated");
-                            declare_vf_normalize_key(schema, "ppo_large", true);
-                            declare_obs_normalize_key(schema, "ppo_large");
-                          },
-                          [](const TrainContext& c) {
-                            PpoVariant variant{"ppo_large", true};
-                            variant.vf_normalize = c.config.get_bool("ppo_large.vf_normalize");
-                            variant.obs_normalize = c.config.get_bool("ppo_large.obs_normalize");
-                            return std::make_unique<Ppo>(c, variant);
-                          },
-                          {},
-                          nullptr,
-                          1.1});
+  registry.add_algorithm({
+      .name = "ppo",
+      .description = "PPO, separate actor and critic MLPs (RLlib defaults but for 7 keys: README)",
+      .key_section = "ppo",
+      .declare_keys =
+          [](config::Schema& schema) {
+            declare_ppo_keys(schema);
+            // Off by default (RLlib has no value normalisation); mappo's is on. An ablation
+            // row of the README tests it on ppo alone.
+            declare_vf_normalize_key(schema, "ppo", false);
+            declare_obs_normalize_key(schema, "ppo");
+          },
+      .make =
+          [](const TrainContext& c) {
+            PpoVariant variant;
+            variant.vf_normalize = c.config.get_bool("ppo.vf_normalize");
+            variant.obs_normalize = c.config.get_bool("ppo.obs_normalize");
+            return std::make_unique<Ppo>(c, variant);
+          },
+      .relative_cost = 1.0,
+  });
+  registry.add_algorithm({
+      .name = "ppo-large",
+      .description = "PPO, actor and critic share a 512-512-256 trunk (RLlib vf_share_layers)",
+      .key_section = "ppo_large",
+      .declare_keys =
+          [](config::Schema& schema) {
+            // ppo's working defaults on the shared trunk, the critic's targets normalised
+            // so that the value loss at weight 1 does not swamp the policy's gradient in
+            // the trunk (README, "Why PPO stalled").
+            PpoConfig defaults;
+            defaults.hidden = {512, 512, 256};
+            declare_ppo_keys(schema, "ppo_large", defaults,
+                             "Hidden layer sizes of the trunk shared by actor and critic, "
+                             "comma-separated");
+            declare_vf_normalize_key(schema, "ppo_large", true);
+            declare_obs_normalize_key(schema, "ppo_large");
+          },
+      .make =
+          [](const TrainContext& c) {
+            PpoVariant variant{.section = "ppo_large", .shared_trunk = true};
+            variant.vf_normalize = c.config.get_bool("ppo_large.vf_normalize");
+            variant.obs_normalize = c.config.get_bool("ppo_large.obs_normalize");
+            return std::make_unique<Ppo>(c, variant);
+          },
+      .relative_cost = 1.1,
+  });
 }
 
 }  // namespace uavmarl

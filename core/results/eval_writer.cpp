@@ -7,50 +7,63 @@
 #include "core/io/attribute.h"
 #include "core/io/dataset.h"
 #include "core/io/group.h"
+#include "core/io/row_columns.h"
 #include "core/io/table_io.h"
 
 namespace uavmarl {
 namespace {
 
+// One row of /eval/episodes: the episode and, when the evaluation computed them, its
+// mission bound.
+struct EpisodeRow {
+  int32_t index = 0;
+  const EpisodeMetrics* metrics = nullptr;
+  const MissionBound* bound = nullptr;
+};
+
+// /eval/episodes: the episode's index and seed, every metric of core/eval/episode_columns.h
+// (flags as bools, counts as int64, the rest as float64), then the mission bound's columns
+// where there are bounds. The metrics name their meanings in core/env/RULES.md section 8.
+h5::RowColumns<EpisodeRow> episode_columns(int fleet_size, bool with_bounds) {
+  h5::RowColumns<EpisodeRow> columns;
+  columns.add<int32_t>("episode", "index in the evaluation", &EpisodeRow::index)
+      .add<std::string>("seed", "the episode's seed, all 64 bits as text",
+                        [](const EpisodeRow& row) { return std::to_string(row.metrics->seed); });
+  for (const MetricColumn& metric : episode_metric_columns()) {
+    const auto value = [metric, fleet_size](const EpisodeRow& row) {
+      return metric.value(*row.metrics, fleet_size);
+    };
+    switch (metric.kind) {
+      case MetricKind::kFlag:
+        columns.add<bool>(metric.name, "an episode metric, 1 or 0",
+                          [value](const EpisodeRow& row) { return value(row) != 0.0; });
+        break;
+      case MetricKind::kCount:
+        columns.add<int64_t>(metric.name, "an episode metric, a count", value);
+        break;
+      case MetricKind::kReal:
+        columns.add<double>(metric.name, "an episode metric", value);
+        break;
+    }
+  }
+  if (with_bounds) {
+    for (const BoundColumn& bound : mission_bound_columns()) {
+      columns.add<double>(
+          bound.name, "the mission's lower bound (core/eval/mission_bound.h)",
+          [bound](const EpisodeRow& row) { return bound.value(*row.metrics, *row.bound); });
+    }
+  }
+  return columns;
+}
+
 h5::Table episodes_table(const EvaluationResult& result, int fleet_size) {
-  const std::vector<EpisodeMetrics>& episodes = result.episodes;
-  h5::Table table;
-  auto& index = table.add_column<int32_t>("episode");
-  auto& seed = table.add_column<std::string>("seed");  // full 64 bits, as text
-  for (size_t e = 0; e < episodes.size(); ++e) {
-    index.push_back(static_cast<int32_t>(e));
-    seed.push_back(std::to_string(episodes[e].seed));
+  const bool with_bounds = result.bounds.size() == result.episodes.size();
+  std::vector<EpisodeRow> rows(result.episodes.size());
+  for (size_t e = 0; e < rows.size(); ++e) {
+    rows[e] = {static_cast<int32_t>(e), &result.episodes[e],
+               with_bounds ? &result.bounds[e] : nullptr};
   }
-  for (const MetricColumn& column : episode_metric_columns()) {
-    switch (column.kind) {
-      case MetricKind::kFlag: {
-        auto& values = table.add_column<bool>(column.name);
-        for (const auto& m : episodes) values.push_back(column.value(m, fleet_size) != 0.0);
-        break;
-      }
-      case MetricKind::kCount: {
-        auto& values = table.add_column<int64_t>(column.name);
-        for (const auto& m : episodes) {
-          values.push_back(static_cast<int64_t>(column.value(m, fleet_size)));
-        }
-        break;
-      }
-      case MetricKind::kReal: {
-        auto& values = table.add_column<double>(column.name);
-        for (const auto& m : episodes) values.push_back(column.value(m, fleet_size));
-        break;
-      }
-    }
-  }
-  if (result.bounds.size() == episodes.size()) {
-    for (const BoundColumn& column : mission_bound_columns()) {
-      auto& values = table.add_column<double>(column.name);
-      for (size_t e = 0; e < episodes.size(); ++e) {
-        values.push_back(column.value(episodes[e], result.bounds[e]));
-      }
-    }
-  }
-  return table;
+  return episode_columns(fleet_size, with_bounds).table(rows);
 }
 
 void write_summary(h5::File& file, const EvaluationResult& result, const EvalDescription& what) {
@@ -68,56 +81,41 @@ void write_summary(h5::File& file, const EvaluationResult& result, const EvalDes
   }
 }
 
-h5::Table task_table(const std::vector<TaskRecord>& tasks) {
-  h5::Table table;
-  auto& id = table.add_column<int32_t>("id");
-  auto& source = table.add_column<int32_t>("source");
-  auto& target = table.add_column<int32_t>("target");
-  auto& urgency = table.add_column<int8_t>("urgency");
-  auto& restock = table.add_column<bool>("restock");
-  auto& created = table.add_column<int32_t>("created");
-  auto& deadline = table.add_column<int32_t>("deadline");
-  auto& picked_up = table.add_column<int32_t>("picked_up");
-  auto& delivered = table.add_column<int32_t>("delivered");
-  auto& holder = table.add_column<int32_t>("holder");
-  for (const TaskRecord& t : tasks) {
-    id.push_back(t.id);
-    source.push_back(t.source_depot);
-    target.push_back(t.target_clinic);
-    urgency.push_back(static_cast<int8_t>(t.urgency));
-    restock.push_back(t.restock);
-    created.push_back(t.created_step);
-    deadline.push_back(t.deadline_step);
-    picked_up.push_back(t.picked_up_step);
-    delivered.push_back(t.delivered_step);
-    holder.push_back(t.holder);
-  }
-  return table;
+// The columns a task table shares, of a recorded task (TaskRecord) or an active one (Task):
+// both structs name these fields alike.
+template <class AnyTask>
+h5::RowColumns<AnyTask> task_columns() {
+  return h5::RowColumns<AnyTask>()
+      .template add<int32_t>("id", "sequential within the episode, in creation order", &AnyTask::id)
+      .template add<int32_t>("source", "index of the depot it is fetched from",
+                             &AnyTask::source_depot)
+      .template add<int32_t>("target", "index of the clinic it is bound for",
+                             &AnyTask::target_clinic)
+      .template add<int8_t>("urgency", "0 critical, 1 urgent, 2 standard", &AnyTask::urgency)
+      .template add<bool>("restock", "raised by a clinic, no patient", &AnyTask::restock)
+      .template add<int32_t>("created", "step it was created in", &AnyTask::created_step)
+      .template add<int32_t>("deadline", "step it is due by", &AnyTask::deadline_step);
 }
 
-h5::Table active_task_table(const std::vector<Task>& tasks) {
-  h5::Table table;
-  auto& id = table.add_column<int32_t>("id");
-  auto& source = table.add_column<int32_t>("source");
-  auto& target = table.add_column<int32_t>("target");
-  auto& urgency = table.add_column<int8_t>("urgency");
-  auto& restock = table.add_column<bool>("restock");
-  auto& created = table.add_column<int32_t>("created");
-  auto& deadline = table.add_column<int32_t>("deadline");
-  auto& holder = table.add_column<int32_t>("holder");
-  auto& late = table.add_column<bool>("late");
-  for (const Task& t : tasks) {
-    id.push_back(t.id);
-    source.push_back(t.source_depot);
-    target.push_back(t.target_clinic);
-    urgency.push_back(static_cast<int8_t>(t.urgency));
-    restock.push_back(t.restock);
-    created.push_back(t.created_step);
-    deadline.push_back(t.deadline_step);
-    holder.push_back(t.holder);
-    late.push_back(t.late);
-  }
-  return table;
+// /eval/trajectories/<episode>/tasks: every task of the episode.
+const h5::RowColumns<TaskRecord>& recorded_task_columns() {
+  static const h5::RowColumns<TaskRecord> columns =
+      task_columns<TaskRecord>()
+          .add<int32_t>("picked_up", "step it was picked up in, -1 never",
+                        &TaskRecord::picked_up_step)
+          .add<int32_t>("delivered", "step it was delivered in, -1 never",
+                        &TaskRecord::delivered_step)
+          .add<int32_t>("holder", "UAV that picked it up, -1 never", &TaskRecord::holder);
+  return columns;
+}
+
+// /eval/trajectories/<episode>/final_state/tasks: the tasks still active after the last step.
+const h5::RowColumns<Task>& active_task_columns() {
+  static const h5::RowColumns<Task> columns =
+      task_columns<Task>()
+          .add<int32_t>("holder", "UAV holding it, -1 while pending", &Task::holder)
+          .add<bool>("late", "held past its deadline", &Task::late);
+  return columns;
 }
 
 std::string reward_row_names() {
@@ -147,7 +145,7 @@ void write_final_state(const h5::Group& trajectory_group, const Trajectory& traj
   h5::write_array<uint8_t>(group, "grounded", std::span<const uint8_t>(f.grounded), {fleet});
   h5::write_array<float>(group, "inventory", std::span<const float>(f.inventory),
                          {static_cast<hsize_t>(trajectory.clinics)});
-  h5::write_table(group, "tasks", active_task_table(f.tasks));
+  h5::write_table(group, "tasks", active_task_columns().table(f.tasks));
 }
 
 void write_trajectory(h5::File& file, const Trajectory& trajectory) {
@@ -178,7 +176,7 @@ void write_trajectory(h5::File& file, const Trajectory& trajectory) {
   h5::write_array<float>(group, "reward_rows", std::span<const float>(trajectory.reward_rows),
                          {steps, fleet, static_cast<hsize_t>(kRewardRowCount)});
   h5::write_string_attr(h5::open_dataset(group, "reward_rows"), "rows", reward_row_names());
-  h5::write_table(group, "tasks", task_table(trajectory.tasks));
+  h5::write_table(group, "tasks", recorded_task_columns().table(trajectory.tasks));
   write_final_state(group, trajectory);
 }
 
