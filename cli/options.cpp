@@ -165,8 +165,27 @@ std::vector<GivenOption> given_options(const po::parsed_options& parsed, const O
   return given;
 }
 
-void collect(ParsedCommandLine& result, const GivenOption& given,
-             std::vector<std::pair<std::string, std::string>>& key_settings,
+// The command-line settings of keys, in order, with the spelling each was given under.
+struct KeySettings {
+  std::vector<std::pair<std::string, std::string>> values;   // key, text
+  std::map<std::string, std::string, std::less<>> spelling;  // key -> "--fleet"
+
+  // A key may be set once on the command line, under its name or its alias: a second
+  // setting (`--seed 1 --seed 2`, `--fleet 4 --fleet.size 6`) is refused, not won by the last.
+  void add(const GivenOption& given, std::string_view command) {
+    const std::string& key = given.target->name;
+    if (const auto it = spelling.find(key); it != spelling.end()) {
+      const std::string as = it->second == given.spelling
+                                 ? ""
+                                 : " (as '" + it->second + "' and '" + given.spelling + "')";
+      throw UsageError("option '--" + key + "' is given twice" + as + help_hint(command));
+    }
+    spelling.emplace(key, given.spelling);
+    values.emplace_back(key, given.text);
+  }
+};
+
+void collect(ParsedCommandLine& result, const GivenOption& given, KeySettings& key_settings,
              std::string_view command) {
   const OptionTarget& target = *given.target;
   switch (target.kind) {
@@ -194,16 +213,15 @@ void collect(ParsedCommandLine& result, const GivenOption& given,
       break;
     }
     case OptionKind::kKey:
-      key_settings.emplace_back(target.name, given.text);
+      key_settings.add(given, command);
       break;
   }
 }
 
-void apply_layers(ParsedCommandLine& result,
-                  const std::vector<std::pair<std::string, std::string>>& key_settings) {
+void apply_layers(ParsedCommandLine& result, const KeySettings& key_settings) {
   for (const auto& preset : result.presets) config::apply_preset(result.config, preset);
   for (const auto& file : result.config_files) config::apply_ini_file(result.config, file);
-  for (const auto& [key, text] : key_settings) {
+  for (const auto& [key, text] : key_settings.values) {
     result.config.set(key, text, config::kCommandLineOrigin);
   }
 }
@@ -233,7 +251,7 @@ ParsedCommandLine parse_command_line(const config::Schema& schema, std::string_v
     return result;
   }
   const po::parsed_options parsed = run_parser(table, args, command);
-  std::vector<std::pair<std::string, std::string>> key_settings;
+  KeySettings key_settings;
   for (const GivenOption& given : given_options(parsed, table, command)) {
     collect(result, given, key_settings, command);
   }

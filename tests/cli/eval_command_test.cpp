@@ -326,6 +326,29 @@ TEST(EvalCommand, DefaultPathNamesPolicyFleetRateAndSeed) {
   EXPECT_TRUE(fs::exists(dir.file("results/default/random-n5-l0.3-s7.h5"))) << r.output;
 }
 
+// Another world (a preset, a scenario file) gets another default name, so the guide's
+// `eval`, `eval --preset paper-table` and `eval --scenario ...` run one after the other in
+// one folder (they once all wrote results/default/greedy-n8-l0.2-s0.h5, the later refused).
+TEST(EvalCommand, DefaultPathNamesThePresetsAndTheScenariosWorld) {
+  ScratchDir dir;
+  const auto plain = run_uavmarl("eval --episodes 2 --quiet", dir.path());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_NE(plain.output.find("results: results/default/greedy-n8-l0.2-s0.h5"), std::string::npos)
+      << plain.output;
+  const auto preset = run_uavmarl("eval --preset paper-table --episodes 2 --quiet", dir.path());
+  ASSERT_EQ(preset.exit_code, 0) << preset.output;
+  EXPECT_NE(preset.output.find("results: results/default/greedy-n8-l0.2-s0-w"), std::string::npos)
+      << preset.output;
+  const std::string scenario =
+      std::string(UAVMARL_SOURCE_DIR) + "/experiments/scenarios/brussels_facilities.csv";
+  const auto city =
+      run_uavmarl("eval --scenario " + scenario + " --episodes 2 --quiet", dir.path());
+  ASSERT_EQ(city.exit_code, 0) << city.output;
+  EXPECT_NE(city.output.find("results: results/default/greedy-n8-l0.2-s0-brussels_facilities-w"),
+            std::string::npos)
+      << city.output;
+}
+
 TEST(EvalCommand, ExistingResultIsRefusedWithoutOverwriteAndKept) {
   ScratchDir dir;
   ASSERT_EQ(run_uavmarl("eval --episodes 5 --out r.h5 --quiet", dir.path()).exit_code, 0);
@@ -394,6 +417,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"MissingIni", "eval --config none.ini", "none.ini"},
         BadInput{"UnwritableOutput", "eval --episodes 2 --out blocker/x.h5", "blocker"},
         BadInput{"UnknownCommand", "evaluate", "unknown command 'evaluate'"},
+        BadInput{"EpisodesTwice", "eval --episodes 5 --episodes 6",
+                 "option '--eval.episodes' is given twice"},
+        BadInput{"SeedTwice", "eval --seed 1 --seed 2", "option '--run.seed' is given twice"},
+        BadInput{"AliasAndFullName", "eval --fleet 4 --fleet.size 6",
+                 "option '--fleet.size' is given twice (as '--fleet' and '--fleet.size')"},
         BadInput{"MissingPlugin", "eval --plugin nowhere.so", "nowhere.so"}),
     [](const auto& info) { return std::string(info.param.name); });
 

@@ -71,10 +71,23 @@ TEST(ParseCommandLine, KeysAliasesAndBothSpellings) {
             "-0.002 --out 'my dir/x.h5'");
 }
 
-TEST(ParseCommandLine, LaterOptionForTheSameKeyWins) {
-  const auto parsed = parse({"--fleet", "4", "--fleet.size", "6", "--seed", "1", "--seed", "2"});
-  EXPECT_EQ(parsed.config.get_int("fleet.size"), 6);
-  EXPECT_EQ(parsed.config.get_int("run.seed"), 2);
+// A key set twice on the command line, under one spelling or under its alias and its full
+// name, is refused naming the key and both spellings: the last setting does not win silently
+// (cli/README.md). A --config file and the command line may still set the same key.
+TEST(ParseCommandLine, AKeyGivenTwiceIsRefusedNamingIt) {
+  EXPECT_EQ(parse_error({"--episodes", "5", "--episodes", "6"}),
+            "option '--eval.episodes' is given twice (see 'uavmarl train --help')");
+  EXPECT_EQ(parse_error({"--seed", "1", "--seed", "2"}),
+            "option '--run.seed' is given twice (see 'uavmarl train --help')");
+  EXPECT_EQ(parse_error({"--fleet", "4", "--fleet.size", "6"}),
+            "option '--fleet.size' is given twice (as '--fleet' and '--fleet.size') (see "
+            "'uavmarl train --help')");
+  EXPECT_EQ(parse_error({"--quiet", "--run.quiet", "false"}),
+            "option '--run.quiet' is given twice (as '--quiet' and '--run.quiet') (see "
+            "'uavmarl train --help')");
+  const auto once = parse({"--fleet", "4", "--seed", "2"});
+  EXPECT_EQ(once.config.get_int("fleet.size"), 4);
+  EXPECT_EQ(once.config.get_int("run.seed"), 2);
 }
 
 TEST(ParseCommandLine, CommandOptionsAndCommonLists) {
