@@ -1,5 +1,11 @@
 #include "core/config/run_keys.h"
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+
 #include "core/config/value_text.h"
 
 namespace uavmarl::config {
@@ -32,8 +38,10 @@ void declare_run_keys(Schema& schema) {
                  .at_least(0)
                  .with_alias("threads"));
   schema.add(string_key("run.out", "",
-                        "Result file; empty = "
-                        "results/<experiment>/<algorithm>-n<fleet>-l<arrival>-s<seed>.h5")
+                        "Result file; empty = results/<experiment>/<algorithm>-n<fleet>-"
+                        "l<arrival>-s<seed>[-<scenario file stem>][-w<world hash>].h5, the "
+                        "hash over the world's keys (scenario, grid, tasks, ...) that differ "
+                        "from their defaults, so another preset or scenario gets another name")
                  .with_alias("out"));
   schema.add(string_key("run.experiment", "default",
                         "Experiment name: the folder under results/ of the default output"));
@@ -65,13 +73,53 @@ EvalSettings eval_settings_from(const Config& config) {
   return eval;
 }
 
+bool is_world_key(std::string_view key) {
+  const std::string_view section = key.substr(0, key.find('.'));
+  return std::find(kWorldSections.begin(), kWorldSections.end(), section) != kWorldSections.end();
+}
+
+std::string world_name_suffix(const Config& config) {
+  std::string suffix;
+  const std::string& scenario = config.get_string("scenario.file");
+  if (!scenario.empty()) {
+    std::string stem = std::filesystem::path(scenario).stem().string();
+    for (char& c : stem) {
+      const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '+';
+      if (!safe) c = '_';
+    }
+    suffix += "-" + stem;
+  }
+  // FNV-1a (64 bits) over "key=value\n" of each differing world key, in schema order.
+  std::uint64_t hash = 14695981039346656037ull;
+  bool differs = false;
+  for (const KeySpec& spec : config.schema().keys()) {
+    if (!is_world_key(spec.name) || spec.name == "fleet.size" ||
+        spec.name == "tasks.arrival_rate") {
+      continue;
+    }
+    const std::string text = config.get_text(spec.name);
+    if (text == format_value(spec.default_value, spec.type)) continue;
+    differs = true;
+    for (const char c : spec.name + "=" + text + "\n") {
+      hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    }
+  }
+  if (differs) {
+    std::array<char, 16> hex{};
+    std::snprintf(hex.data(), hex.size(), "%08x", static_cast<unsigned>(hash >> 32));
+    suffix += "-w" + std::string(hex.data());
+  }
+  return suffix;
+}
+
 std::string output_path(const Config& config, std::string_view algorithm) {
   const std::string& out = config.get_string("run.out");
   if (!out.empty()) return out;
   return "results/" + config.get_string("run.experiment") + "/" + std::string(algorithm) + "-n" +
          std::to_string(config.get_int("fleet.size")) + "-l" +
          format_real(config.get_real("tasks.arrival_rate")) + "-s" +
-         std::to_string(config.get_int("run.seed")) + ".h5";
+         std::to_string(config.get_int("run.seed")) + world_name_suffix(config) + ".h5";
 }
 
 }  // namespace uavmarl::config

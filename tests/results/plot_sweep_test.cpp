@@ -12,6 +12,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "core/io/attribute.h"
@@ -81,10 +82,10 @@ class PlotSweep : public ::testing::Test {
                                      sweep_->path());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // A one-seed cell: its interval is the file's own.
-    const auto single = test::run_uavmarl("eval " + kTinyWorld +
-                                              " --policy greedy --fleet 4 --episodes 5 "
-                                              "--run.experiment tiny --quiet",
-                                          sweep_->path());
+    const auto single =
+        test::run_uavmarl("eval " + kTinyWorld + " --policy greedy --fleet 4 --episodes 5 --out " +
+                              kExperiment + "/greedy-n4-l0.2-s0.h5 --quiet",
+                          sweep_->path());
     ASSERT_EQ(single.exit_code, 0) << single.output;
     cells_.push_back({"eval", "greedy", 4, {"greedy-n4-l0.2-s0.h5"}});
     // Not cell files: the script must not read them (they would not open).
@@ -222,6 +223,41 @@ TEST_F(PlotSweep, DrawsEveryFigureAndATableRowPerCellWithTheSummaryNumbers) {
     rows += line.starts_with("| ") && !line.starts_with("| algorithm");
   }
   EXPECT_EQ(rows, cells_.size()) << table;
+}
+
+// A swept key is a column of its own, never averaged away: with `--axis ppo.lr=1e-3,3e-4`
+// and two seeds, each learning rate has its own row of two seeds (issue 23 found one row per
+// fleet and rate saying "seeds 2" for four runs), and the series' labels name the rate.
+TEST(PlotSweepAxes, KeepEverySweptAxisAsAColumn) {
+  ScratchDir dir;
+  const auto r = test::run_uavmarl(
+      "sweep --algo ppo --fleet 2 --seeds 0,1 --axis ppo.lr=1e-3,3e-4 " + kTinyWorld + " " +
+          kTinyPpo + " --episodes 5 --run.experiment lr --threads 2 --quiet",
+      dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto plot = run_plot_sweep("results/lr", dir.path());
+  ASSERT_EQ(plot.exit_code, 0) << plot.output;
+  EXPECT_NE(plot.output.find("swept axes (a column each, never averaged over): ppo.lr"),
+            std::string::npos)
+      << plot.output;
+  const std::string table = read_text(dir.file("results/lr/figures/table.md"));
+  EXPECT_NE(table.find("| algorithm | fleet | arrival rate | ppo.lr | seeds | episodes |"),
+            std::string::npos)
+      << table;
+  std::vector<std::string> rows;
+  std::istringstream lines(table);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("| ppo | 2 | 0.2 | ")) rows.push_back(line);
+  }
+  ASSERT_EQ(rows.size(), 2u) << table;
+  std::set<std::string> rates;
+  for (const auto& row : rows) {
+    // algorithm | fleet | rate | ppo.lr | seeds 2 | episodes 10
+    const std::string after = row.substr(std::string("| ppo | 2 | 0.2 | ").size());
+    rates.insert(after.substr(0, after.find(' ')));
+    EXPECT_NE(row.find(" | 2 | 10 | "), std::string::npos) << row;
+  }
+  EXPECT_EQ(rates.size(), 2u) << table;
 }
 
 TEST(PlotSweepRefuses, AFolderWithoutResultFiles) {

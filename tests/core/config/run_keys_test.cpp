@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
+#include "core/config/presets.h"
 #include "core/env/env_keys.h"
 #include "core/error.h"
 
@@ -58,6 +62,59 @@ TEST(RunKeys, DefaultOutputPathNamesAlgorithmFleetArrivalAndSeed) {
   EXPECT_EQ(output_path(config, "a2c"), "results/fleet_sweep/a2c-n12-l0.3-s4.h5");
   config.set("run.out", "x.h5", kCommandLineOrigin);
   EXPECT_EQ(output_path(config, "a2c"), "x.h5");
+}
+
+// The default name carries what makes another world (issue 23: `eval --preset paper-table`
+// and `eval --scenario ghent.csv` once wrote over the name of a plain `eval`), and it is a
+// function of the configuration: the same values however they were given.
+TEST(RunKeys, DefaultOutputPathNamesTheWorldWhenItIsNotTheDefault) {
+  const Schema schema = run_schema();
+  Config plain(schema);
+  plain.set("fleet.size", "8", kCommandLineOrigin);  // set, but to its default
+  EXPECT_EQ(world_name_suffix(plain), "");
+  EXPECT_EQ(output_path(plain, "greedy"), "results/default/greedy-n8-l0.2-s0.h5");
+
+  Config preset(schema);
+  apply_preset(preset, "paper-table");
+  const std::string preset_path = output_path(preset, "greedy");
+  EXPECT_TRUE(preset_path.starts_with("results/default/greedy-n8-l0.2-s0-w")) << preset_path;
+  EXPECT_EQ(preset_path.size(), std::string("results/default/greedy-n8-l0.2-s0-w").size() + 8 + 3)
+      << preset_path;
+  // The preset's values set one by one name the same world.
+  Config same(schema);
+  for (const KeySpec& spec : schema.keys()) {
+    if (!preset.is_default(spec.name)) {
+      same.set(spec.name, preset.get_text(spec.name), kCommandLineOrigin);
+    }
+  }
+  EXPECT_EQ(output_path(same, "greedy"), preset_path);
+
+  Config deadline(schema);
+  deadline.set("tasks.deadline_standard", "70", kCommandLineOrigin);
+  EXPECT_NE(output_path(deadline, "greedy"), preset_path);
+  EXPECT_NE(output_path(deadline, "greedy"), output_path(plain, "greedy"));
+
+  Config city(schema);
+  city.set("scenario.file", "experiments/scenarios/ghent city.csv", kCommandLineOrigin);
+  const std::string city_path = output_path(city, "greedy");
+  EXPECT_TRUE(city_path.starts_with("results/default/greedy-n8-l0.2-s0-ghent_city-w")) << city_path;
+
+  // Run keys (threads, quiet, where results go) never change the name.
+  Config run = plain;
+  run.set("run.threads", "2", kCommandLineOrigin);
+  run.set("eval.episodes", "7", kCommandLineOrigin);
+  EXPECT_EQ(output_path(run, "greedy"), output_path(plain, "greedy"));
+}
+
+TEST(RunKeys, TheWorldSectionsAreTheEnvironmentsKeySections) {
+  Schema env;
+  declare_env_keys(env);
+  const auto sections = env.sections();
+  EXPECT_EQ(std::set<std::string>(sections.begin(), sections.end()),
+            std::set<std::string>(kWorldSections.begin(), kWorldSections.end()));
+  for (const auto& name : env.key_names()) EXPECT_TRUE(is_world_key(name)) << name;
+  EXPECT_FALSE(is_world_key("run.seed"));
+  EXPECT_FALSE(is_world_key("ppo.lr"));
 }
 
 }  // namespace
