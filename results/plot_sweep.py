@@ -14,8 +14,14 @@ Writes into --out (default FOLDER/figures):
   learning_curves.png episode return against agent steps, one panel per fleet size
   mission_time.png    evaluation mission time against fleet size
   success_rate.png    evaluation success rate against fleet size
-  table.md            one row per algorithm x fleet size x arrival rate
+  table.md            one row per algorithm x fleet size x arrival rate x swept axis
 A figure that has nothing to show (no training runs, say) is not written, and says so.
+
+Swept axes: a key (other than fleet.size, tasks.arrival_rate and the run.* keys: the seed,
+threads, output) whose value differs between two files of one algorithm, fleet size and
+arrival rate is an axis (`--axis ppo.lr=1e-3,3e-4` of `uavmarl sweep`, or two runs with
+different settings in one folder): it becomes a column of the table and a part of every
+series' label, and files are averaged over seeds only, never over an axis.
 
 Error bars: a cell with one seed shows the 95% interval that uavmarl computed over its
 evaluation episodes; a cell with several seeds shows the 95% interval of the mean over seeds
@@ -96,6 +102,8 @@ def read_cell(path):
         config = read_config(file)
         cell = {
             "file": path.name,
+            "settings": {f"{section}.{key}": value for section in config.sections()
+                         for key, value in config.items(section)},
             "algorithm": root_attr(file, "algorithm"),
             "fleet": config_value(config, "fleet", "size", int),
             "arrival_rate": config_value(config, "tasks", "arrival_rate", float),
@@ -147,11 +155,35 @@ def mean_and_interval(rows, metric):
     return means.mean(), means.mean() - half, means.mean() + half
 
 
-def aggregate(cells):
-    """One row per algorithm x fleet size x arrival rate, over seeds."""
+def is_pooled_key(key):
+    """Keys that never make an axis: the cell's own columns and the run.* keys (the seed is
+    averaged over by design; threads, output and progress say how a run ran)."""
+    return key.startswith("run.") or key in ("fleet.size", "tasks.arrival_rate")
+
+
+def swept_axes(cells):
+    """The keys whose values differ between files of one algorithm x fleet x arrival rate,
+    in sorted order; each file's value of each becomes a column of CELLS (text, "-" where a
+    file's configuration lacks the key)."""
+    axes = set()
+    for _, group in cells.groupby(CELL_KEY, sort=True):
+        keys = set().union(*(settings.keys() for settings in group["settings"]))
+        for key in keys:
+            if is_pooled_key(key):
+                continue
+            if len({settings.get(key) for settings in group["settings"]}) > 1:
+                axes.add(key)
+    axes = sorted(axes)
+    for key in axes:
+        cells[key] = [settings.get(key, "-") for settings in cells["settings"]]
+    return axes
+
+
+def aggregate(cells, axes):
+    """One row per algorithm x fleet size x arrival rate x value of each axis, over seeds."""
     rows = []
-    for key, group in cells.groupby(CELL_KEY, sort=True):
-        row = dict(zip(CELL_KEY, key))
+    for key, group in cells.groupby(CELL_KEY + axes, sort=True):
+        row = dict(zip(CELL_KEY + axes, key))
         row["seeds"] = group["seed"].nunique()
         row["heuristic"] = bool(group["heuristic"].all())
         row["episodes"] = int(group["episodes"].sum())
@@ -166,15 +198,20 @@ def aggregate(cells):
     return pd.DataFrame(rows)
 
 
-def series_label(algorithm, arrival_rate, several_rates):
-    return f"{algorithm}, λ = {arrival_rate:g}" if several_rates else algorithm
+def series_label(algorithm, arrival_rate, several_rates, axes=(), values=()):
+    label = f"{algorithm}, λ = {arrival_rate:g}" if several_rates else algorithm
+    for key, value in zip(axes, values):
+        label += f", {key} = {value}"
+    return label
 
 
-def series(table):
-    """(label, rows) per algorithm and, when the folder has several, per arrival rate."""
+def series(table, axes):
+    """(label, rows) per algorithm, value of each axis and, when the folder has several,
+    arrival rate."""
     several_rates = table["arrival_rate"].nunique() > 1
-    for (algorithm, rate), rows in table.groupby(["algorithm", "arrival_rate"], sort=True):
-        yield series_label(algorithm, rate, several_rates), rows.sort_values("fleet")
+    for key, rows in table.groupby(["algorithm", "arrival_rate"] + axes, sort=True):
+        algorithm, rate, values = key[0], key[1], key[2:]
+        yield series_label(algorithm, rate, several_rates, axes, values), rows.sort_values("fleet")
 
 
 # ---------------------------------------------------------------------------- figures
@@ -187,13 +224,13 @@ def save(figure, path, written):
     written.append(path)
 
 
-def plot_training_time(table, path, written, skipped):
+def plot_training_time(table, axes_keys, path, written, skipped):
     trained = table.dropna(subset=["training_s"])
     if trained.empty:
         skipped.append(f"{path.name} (no training runs)")
         return
     fleets = sorted(trained["fleet"].unique())
-    groups = list(series(trained))
+    groups = list(series(trained, axes_keys))
     width = 0.8 / len(groups)
     figure, axes = plt.subplots(figsize=(7, 4.5))
     for k, (label, rows) in enumerate(groups):
@@ -225,7 +262,7 @@ def mean_curve(curves):
     return steps, values.mean(axis=0), values.min(axis=0), values.max(axis=0), len(curves)
 
 
-def plot_learning_curves(cells, path, written, skipped):
+def plot_learning_curves(cells, axes_keys, path, written, skipped):
     trained = cells[cells["curve"].notna()]
     if trained.empty:
         skipped.append(f"{path.name} (no training runs)")
@@ -235,13 +272,15 @@ def plot_learning_curves(cells, path, written, skipped):
     figure, panels = plt.subplots(1, len(fleets), figsize=(5.5 * len(fleets), 4.5), squeeze=False)
     for axes, fleet in zip(panels[0], fleets):
         runs = trained[trained["fleet"] == fleet]
-        for (algorithm, rate), group in runs.groupby(["algorithm", "arrival_rate"], sort=True):
+        for key, group in runs.groupby(["algorithm", "arrival_rate"] + axes_keys, sort=True):
+            algorithm, rate, values = key[0], key[1], key[2:]
             curve = mean_curve(list(group["curve"]))
             if curve is None:
                 continue
             steps, mean, low, high, seeds = curve
             seeds_text = f"{seeds} seed" + ("s" if seeds > 1 else "")
-            label = f"{series_label(algorithm, rate, several_rates)} ({seeds_text})"
+            label = (f"{series_label(algorithm, rate, several_rates, axes_keys, values)} "
+                     f"({seeds_text})")
             (line,) = axes.plot(steps, mean, label=label)
             if seeds > 1:
                 axes.fill_between(steps, low, high, color=line.get_color(), alpha=0.2)
@@ -254,13 +293,14 @@ def plot_learning_curves(cells, path, written, skipped):
     save(figure, path, written)
 
 
-def plot_against_fleet(table, metric, ylabel, title, path, written, skipped, ylim=None):
+def plot_against_fleet(table, axes_keys, metric, ylabel, title, path, written, skipped,
+                       ylim=None):
     shown = table.dropna(subset=[f"{metric}_mean"])
     if shown.empty:
         skipped.append(f"{path.name} (no evaluations)")
         return
     figure, axes = plt.subplots(figsize=(7, 4.5))
-    for label, rows in series(shown):
+    for label, rows in series(shown, axes_keys):
         mean = rows[f"{metric}_mean"]
         error = [mean - rows[f"{metric}_low"], rows[f"{metric}_high"] - mean]
         heuristic = rows["heuristic"].all()
@@ -287,21 +327,23 @@ def interval_text(row, metric, digits):
     return f"{mean:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]"
 
 
-def write_table(table, folder, path, written):
+def write_table(table, axes, folder, path, written):
+    axis_head = "".join(f" {key} |" for key in axes)
     lines = [
         f"# Results of {folder}",
         "",
         "Evaluation means with their 95% interval (over episodes for one seed, over seeds "
         "for several); training time is the mean wall time of a training run.",
         "",
-        "| algorithm | fleet | arrival rate | seeds | episodes | success rate | mission time (s) "
-        "| episode return | training time (s) |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| algorithm | fleet | arrival rate |" + axis_head + " seeds | episodes | success rate "
+        "| mission time (s) | episode return | training time (s) |",
+        "|---|---:|---:|" + "---|" * len(axes) + "---:|---:|---:|---:|---:|---:|",
     ]
     for _, row in table.iterrows():
         training = "–" if math.isnan(row["training_s"]) else f"{row['training_s']:.2f}"
         lines.append(
-            f"| {row['algorithm']} | {row['fleet']} | {row['arrival_rate']:g} | {row['seeds']} "
+            f"| {row['algorithm']} | {row['fleet']} | {row['arrival_rate']:g} |"
+            + "".join(f" {row[key]} |" for key in axes) + f" {row['seeds']} "
             f"| {row['episodes']} | {interval_text(row, 'success', 3)} "
             f"| {interval_text(row, 'mission_time_s', 1)} "
             f"| {interval_text(row, 'episode_return', 2)} | {training} |")
@@ -327,19 +369,22 @@ def parse_arguments(argv):
 
 def run(folder, out):
     cells = read_cells(cell_files(folder))
-    table = aggregate(cells)
+    axes = swept_axes(cells)
+    table = aggregate(cells, axes)
     out.mkdir(parents=True, exist_ok=True)
     written, skipped = [], []
-    plot_training_time(table, out / "training_time.png", written, skipped)
-    plot_learning_curves(cells, out / "learning_curves.png", written, skipped)
-    plot_against_fleet(table, "mission_time_s", "mission time (s)",
+    plot_training_time(table, axes, out / "training_time.png", written, skipped)
+    plot_learning_curves(cells, axes, out / "learning_curves.png", written, skipped)
+    plot_against_fleet(table, axes, "mission_time_s", "mission time (s)",
                        "Mission time against fleet size",
                        out / "mission_time.png", written, skipped)
-    plot_against_fleet(table, "success", "success rate (fraction of episodes)",
+    plot_against_fleet(table, axes, "success", "success rate (fraction of episodes)",
                        "Success rate against fleet size", out / "success_rate.png", written,
                        skipped, ylim=(-0.05, 1.05))
-    write_table(table, folder, out / "table.md", written)
+    write_table(table, axes, folder, out / "table.md", written)
     print(f"read {len(cells)} result files from {folder}")
+    if axes:
+        print("swept axes (a column each, never averaged over): " + ", ".join(axes))
     for path in written:
         print(f"wrote {path}")
     for reason in skipped:
