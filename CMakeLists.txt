@@ -22,7 +22,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Our shared libraries never rely on a symbol being interposed, so calls inside them may
 # bind locally and inline: bench env measured +3.6% (6.24 M against 6.02 M agent-steps/s at
-# N = 8, one thread, median of 3 alternating runs; README, "Speed").
+# N = 8, one thread, median of 3 alternating runs; experiments/speed/env-phases.md).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-fno-semantic-interposition)
 endif()

@@ -79,9 +79,9 @@ struct AlgorithmEntry {
   std::function<int(const config::Config& config, int threads)> extra_threads;
   // Its training time per agent step relative to ppo's, about: for a sweep to start its
   // longest cells first. The built-ins' are the training times of the paper-quick
-  // learning-curve sweep's cells with their current defaults (README, "Sweeps: one arena
-  // for every cell"): ppo 23.1 s, ppo-large 25.3 s, ppo-lstm 42.9 s, a2c 7.3 s, appo 7.0 s,
-  // impala 6.1 s, mappo 26.8 s for 200 k agent steps. Never changes a result.
+  // learning-curve sweep's cells with their current defaults (experiments/speed/sweeps.md, "Sweeps:
+  // one arena for every cell"): ppo 23.1 s, ppo-large 25.3 s, ppo-lstm 42.9 s, a2c 7.3 s, appo 7.0
+  // s, impala 6.1 s, mappo 26.8 s for 200 k agent steps. Never changes a result.
   double relative_cost = 1.0;
 };
 

@@ -1,5 +1,5 @@
 // The actors of an asynchronous actor-learner algorithm and how they meet the learner
-// (algorithms/README.md, "Asynchrony, made real"). train.workers logical actors (FragmentActor)
+// (algorithms/README.md, "Asynchrony"). train.workers logical actors (FragmentActor)
 // fill rollout fragments from a fixed pool of buffers; the learner takes a batch of them.
 //
 // Asynchronous (train.deterministic = false and a thread budget of at least 2): beside the

@@ -1,4 +1,4 @@
-// The learner's weights as actors receive them (algorithms/README.md, "Asynchrony, made real";
+// The learner's weights as actors receive them (algorithms/README.md, "Asynchrony";
 // RLlib's broadcast_interval): the learner publishes a snapshot of its policy tensors with
 // a version number, each actor copies the newest snapshot into its own network before a
 // fragment when its copy is older. Both copies happen under one lock into buffers sized at

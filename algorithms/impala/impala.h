@@ -1,4 +1,4 @@
-// IMPALA (algorithms/README.md, "IMPALA" and "Asynchrony, made real"), as RLlib runs it with one
+// IMPALA (algorithms/README.md, "IMPALA" and "Asynchrony"), as RLlib runs it with one
 // learner: train.workers actors (ActorPool) sample fragments of rollout_fragment_length
 // steps per environment with the newest weights they have received and queue them; one
 // train_iteration() is one learner update: it takes whole fragments until it has

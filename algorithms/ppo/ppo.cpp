@@ -246,7 +246,7 @@ void register_ppo(Registry& registry) {
        [](config::Schema& schema) {
          declare_ppo_keys(schema);
          // Off by default (RLlib has no value normalisation); mappo's is on. An ablation
-         // row of the README tests it on ppo alone.
+         // row of algorithms/LEARNING.md tests it on ppo alone.
          declare_vf_normalize_key(schema, "ppo", false);
          declare_obs_normalize_key(schema, "ppo");
        },
@@ -265,8 +265,8 @@ void register_ppo(Registry& registry) {
                           [](config::Schema& schema) {
                             // ppo's working defaults on the shared trunk, the critic's
                             // targets normalised so that the value loss at weight 1 does
-                            // not swamp the policy's gradient in the trunk (README, "Why
-                            // PPO stalled").
+                            // not swamp the policy's gradient in the trunk
+                            // (algorithms/LEARNING.md).
                             PpoConfig defaults;
                             defaults.hidden = {512, 512, 256};
                             declare_ppo_keys(schema, "ppo_large", defaults,

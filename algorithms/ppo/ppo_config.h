@@ -1,6 +1,6 @@
 // PPO's keys (algorithms/README.md, "PPO"): RLlib's PPOConfig defaults but for seven
-// settings found by the ablation in the README (lr, lambda, batch, minibatch, epochs, value
-// clamp, entropy); the preset rllib-defaults restores RLlib's values; experiments/paper/
+// settings found by the ablation of algorithms/LEARNING.md (lr, lambda, batch, minibatch, epochs,
+// value clamp, entropy); the preset rllib-defaults restores RLlib's values; experiments/paper/
 // holds the paper's overrides (hidden 512-256-128).
 //
 // Each PPO variant has its keys under its own section: `ppo.*` for `ppo`, `mappo.*` for
@@ -22,7 +22,7 @@
 namespace uavmarl {
 
 // Defaults: RLlib's PPOConfig but for the settings that make PPO complete missions here
-// (README, "Why PPO stalled"); `--preset rllib-defaults` restores RLlib's values, shown
+// (algorithms/LEARNING.md); `--preset rllib-defaults` restores RLlib's values, shown
 // after each departure.
 struct PpoConfig {
   double lr = 3e-4;  // RLlib 5e-5; the paper's value

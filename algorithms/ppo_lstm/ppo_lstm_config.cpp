@@ -30,7 +30,7 @@ const config::FieldBindings<PpoLstmConfig>& lstm_bindings() {
 void declare_ppo_lstm_keys(config::Schema& schema) {
   // ppo's working defaults, the critic's targets normalised: the LSTM and trunk are shared
   // by policy and value, and the unclamped value loss of raw returns swamps the policy there
-  // (README, "Why PPO stalled": with normalisation 99.8% success at the paper's scale).
+  // (algorithms/LEARNING.md: with normalisation 99.8% success at the paper's scale).
   declare_ppo_keys(schema, "ppo_lstm", PpoConfig{},
                    "Hidden layer sizes of the dense trunk before the LSTM, comma-separated");
   lstm_bindings().declare(schema, "ppo_lstm", PpoLstmConfig{});

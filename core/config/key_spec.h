@@ -1,6 +1,6 @@
 // One configuration key, declared once: its name, type, default, unit, help and validation.
 // Every key is spelled `section.key` (INI: `[section]` then `key = value`; command line:
-// `--section.key value`), so a parameter is data (README.md#layout, "Parameters are data"): the
+// `--section.key value`), so a parameter is data (README.md#layout): the
 // same declaration gives the INI key, the command-line option, the help line and the check.
 #pragma once
 

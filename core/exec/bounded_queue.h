@@ -1,5 +1,5 @@
 // A fixed-capacity blocking FIFO between threads (IMPALA's learner queue, algorithms/README.md
-// "Asynchrony, made real"): push() waits while the queue is full, pop() while it is empty,
+// "Asynchrony"): push() waits while the queue is full, pop() while it is empty,
 // and close() wakes every waiter so producers and consumers can stop cleanly, never
 // stranded on a full or an empty queue. The ring buffer is sized once, so pushing and
 // popping never allocate. Each call can report how long it waited, which is how an

@@ -1,6 +1,6 @@
 // Ownership of one HDF5 identifier (file, group, dataset, dataspace, datatype, property
 // list, attribute). Every identifier core/io obtains is wrapped at once, so a throw on any
-// later line closes it and nothing leaks (README.md#layout, "HDF5 done carefully").
+// later line closes it and nothing leaks (README.md#layout).
 #pragma once
 
 #include <hdf5.h>

@@ -8,7 +8,7 @@
 //
 // BatchMatrix is the buffer every layer keeps per batch: it grows to the largest batch
 // seen and never shrinks, so switching between an acting batch of 8 and a training batch
-// of 128 reuses the same memory (README.md#layout, "No allocation in the hot path").
+// of 128 reuses the same memory (README.md#layout).
 #pragma once
 
 // GCC 12 reports Eigen's AVX-512 packet code (-march=native) as maybe-uninitialized: a

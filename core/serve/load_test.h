@@ -1,7 +1,7 @@
 // A bounded load on a running server: C connections, each a thread with one kept-alive
 // HttpClient, sending R requests in all, mixed GET /api/state and POST /api/requests, and
 // timing each. The API tests assert it sees no error; `uavmarl bench serve` reports its
-// latencies (README "Serving").
+// latencies (core/serve/README.md, "Speed").
 #pragma once
 
 #include <cstdint>

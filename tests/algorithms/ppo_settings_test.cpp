@@ -1,4 +1,4 @@
-// The finding of the README's "Why PPO stalled", as a test on a small Brussels-like world
+// The finding of algorithms/LEARNING.md, as a test on a small Brussels-like world
 // (tests/algorithms/data/small_brussels.ini: the Brussels map, 4 UAVs, 5 deliveries): at
 // the same budget and seed, PPO with uavmarl's defaults completes most missions, while the
 // paper's stated set-up (RLlib's literal PPOConfig through --preset rllib-defaults, with

@@ -1,6 +1,6 @@
-// The README shows the job-array script that the Slurm test submits
+// experiments/slurm/README.md shows the job-array script that the Slurm test submits
 // (tests/slurm/slurm_sweep_test.py), experiments/slurm/sweep-array.sbatch, as it is: one of
-// its fenced blocks is the file's text, whole. A README that drifted from the tested file
+// its fenced blocks is the file's text, whole. A document that drifted from the tested file
 // would teach a script nobody ran.
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 namespace {
 
 const std::string kRoot = UAVMARL_SOURCE_DIR;
-// The README's path, built so that tests/docs/citation_test.cpp sees no absolute citation.
-const std::string kReadme = kRoot + "/README." + "md";
+// The document's path, built so that tests/docs/citation_test.cpp sees no absolute citation.
+const std::string kReadme = kRoot + "/experiments/slurm/README." + "md";
 
 using uavmarl::test::fenced_blocks;
 using uavmarl::test::read_text;
@@ -23,8 +23,8 @@ TEST(ReadmeSbatch, ShowsTheShippedJobArrayScriptWhole) {
   const auto blocks = fenced_blocks(read_text(kReadme));
   bool found = false;
   for (const auto& block : blocks) found = found || block.text == script;
-  EXPECT_TRUE(found) << "no fenced block of README.md equals experiments/slurm/sweep-array.sbatch;"
-                        " copy the file into the README's \"Running sweeps on Slurm\" section";
+  EXPECT_TRUE(found) << "no fenced block of experiments/slurm/README.md equals "
+                        "experiments/slurm/sweep-array.sbatch; copy the file into it";
 }
 
 TEST(ReadmeSbatch, FencedBlocksAreFoundWhole) {

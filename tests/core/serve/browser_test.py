@@ -4,7 +4,7 @@
 Starts a live server and a replay server, loads the page in chromium, and checks from the
 DOM after its scripts ran that every UAV, depot and clinic is drawn, that a request entered
 with POST appears as a task, and that replay moves the UAVs to their recorded cells (dumped
-at two steps). Takes the screenshots the README shows (serve-live.png, serve-replay.png)
+at two steps). Takes the screenshots core/serve/README.md shows (serve-live.png, serve-replay.png)
 into OUT_DIR; --update-reference copies them to results/reference/.
 
 usage: browser_test.py UAVMARL_BINARY OUT_DIR [--update-reference]
