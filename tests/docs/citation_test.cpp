@@ -203,7 +203,7 @@ std::string check_section(const SectionCitation& cited, const fs::path& file) {
 
 // A README cited by its bare name with a section title: which README is meant?
 bool bare_readme_section(const std::string& line) {
-  static const std::regex bare("(^|[^A-Za-z0-9_./-])README(,| section)? ?\\(?\"");
+  static const std::regex bare("(^|[^A-Za-z0-9_./-])README(, | \\(| section )\"");
   return std::regex_search(line, bare);
 }
 

@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cstdlib>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -164,16 +166,16 @@ std::string script_for(const std::vector<std::string>& commands, const fs::path&
       "set -u\ncd " + single_quoted(folder.string()) + "\nexport PATH=\"$PWD/build:$PATH\"\n";
   for (const auto& written : commands) {
     const Prepared run = prepare(written);
-    script += "echo " + single_quoted(">>> " + run.command) + "\n";
+    script += "echo " + single_quoted(">>> " + run.command) + "; SECONDS=0\n";
     if (run.kind == Kind::kServe) {
       // Listening, then SIGINT: serve's clean stop is exit 130.
-      script += "out=$(timeout --preserve-status -s INT 8 " + run.command +
+      script += "out=$(timeout --preserve-status -s INT 4 " + run.command +
                 " 2>&1); rc=$?; echo \"$out\"\n"
                 "if [ $rc -ne 130 ] || ! grep -q 'serving' <<<\"$out\"; then echo " +
                 single_quoted("FAILED (not serving, or exit other than 130): " + written) +
                 " \"exit $rc\"; exit 1; fi\n";
     } else {
-      script += run.command + "\nrc=$?; if [ $rc -ne 0 ]; then echo " +
+      script += run.command + "\nrc=$?; echo \"<<< $SECONDS s\"; if [ $rc -ne 0 ]; then echo " +
                 single_quoted("FAILED: " + written) + " \"exit $rc\"; exit 1; fi\n";
     }
   }
@@ -282,6 +284,8 @@ TEST_P(DocumentCommands, RunInOrderInAFreshFolder) {
     out << script_for(commands, folder);
   }
   const auto r = uavmarl::test::run_shell("bash " + single_quoted(script.string()) + " 2>&1");
+  // UAVMARL_DOCS_SHOW=1 prints what ran, also when it passed.
+  if (std::getenv("UAVMARL_DOCS_SHOW") != nullptr) std::cout << r.output;
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("all commands ran"), std::string::npos) << r.output;
 }
