@@ -3,12 +3,14 @@
 # index % N == I (`--shard I/N`). Submit it from the folder the results go under, with the
 # sweep's arguments after the script's name:
 #   sbatch --array=0-15 --cpus-per-task=8 experiments/slurm/sweep-array.sbatch \
-#          --config experiments/paper/paper.ini --config experiments/paper-quick/fleet-sizes.ini
+#          --config experiments/paper/paper.ini \
+#          --config experiments/paper-quick/fleet-sizes.ini
 # --threads comes from --cpus-per-task, --shard from the array; UAVMARL names the binary
 # (default: uavmarl on PATH). Preempted or requeued, a task gets SIGTERM: uavmarl writes
 # its learning cells' checkpoints and exits 130, and the requeued task reruns this same
 # command, which skips the finished cells and resumes the interrupted ones.
-# Afterwards, once: uavmarl sweep --config experiments/paper/paper.ini --config experiments/paper-quick/fleet-sizes.ini --summarise
+# Afterwards, once: uavmarl sweep --config experiments/paper/paper.ini \
+#   --config experiments/paper-quick/fleet-sizes.ini --summarise
 #SBATCH --array=0-15
 #SBATCH --cpus-per-task=8
 #SBATCH --requeue

@@ -50,13 +50,32 @@ const std::map<std::string, std::string> kNotRun = {
      "real Slurm (and tests/docs/readme_sbatch_test.cpp checks is shown whole), and the sbatch "
      "commands, which need a cluster"}};
 
-// The command lines of an sh block: comment lines left out, `\` continuations joined.
+// LINE without a trailing comment (a # after a blank, outside quotes), trailing blanks
+// dropped: the test's overrides go after the command's own words.
+std::string without_comment(const std::string& line) {
+  char quote = 0;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '\'' || c == '"') {
+      quote = c;
+    } else if (c == '#' && i > 0 && line[i - 1] == ' ') {
+      return line.substr(0, line.find_last_not_of(' ', i - 1) + 1);
+    }
+  }
+  return line;
+}
+
+// The command lines of an sh block: comment lines and trailing comments left out, `\`
+// continuations joined.
 std::vector<std::string> command_lines(const std::string& block) {
   std::vector<std::string> commands;
   std::istringstream lines(block);
   std::string line, pending;
   while (std::getline(lines, line)) {
     if (pending.empty() && (line.empty() || line[0] == '#')) continue;
+    line = without_comment(line);
     const auto end = line.find_last_not_of(' ');
     if (end != std::string::npos && line[end] == '\\') {
       pending += line.substr(0, end) + " ";
@@ -267,7 +286,8 @@ TEST(DocsCommands, OverridesReplaceTheWrittenValueOrAreAdded) {
   EXPECT_EQ(prepare("uavmarl eval --record 5 --out x.h5").command,
             "uavmarl eval --record 5 --out x.h5 --eval.episodes 5");
   EXPECT_EQ(prepare("rm -rf results").kind, Kind::kUnknown);
-  EXPECT_EQ(command_lines("# a comment\na \\\n   b\nc\n"), (std::vector<std::string>{"a b", "c"}));
+  EXPECT_EQ(command_lines("# a comment\na \\\n   b\nc   # why\nd '#' \"x # y\"\n"),
+            (std::vector<std::string>{"a b", "c", "d '#' \"x # y\""}));
 }
 
 class DocumentCommands : public ::testing::TestWithParam<std::string> {};
