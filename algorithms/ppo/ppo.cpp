@@ -241,7 +241,7 @@ std::unique_ptr<Policy> Ppo::make_policy(bool stochastic) const {
 void register_ppo(Registry& registry) {
   registry.add_algorithm(
       {"ppo",
-       "PPO, separate actor and critic MLPs (RLlib defaults but for 7 keys: README)",
+       "PPO, separate actor and critic MLPs (RLlib's but 7 keys: algorithms/LEARNING.md)",
        "ppo",
        [](config::Schema& schema) {
          declare_ppo_keys(schema);

@@ -92,9 +92,10 @@ inline VersusRandom train_versus_random(const ScratchDir& dir, const std::string
                                         int episodes = 200) {
   VersusRandom v;
   const std::string count = " --episodes " + std::to_string(episodes);
-  const auto trained = run_uavmarl(
-      "train " + kTinyWorld + " " + train_arguments + count + " --seed 5 --quiet --out learned.h5",
-      dir.path());
+  std::string train =
+      with_option("train " + kTinyWorld + " " + train_arguments + count, "seed", "5");
+  if (train.find(" --quiet") == std::string::npos) train += " --quiet";
+  const auto trained = run_uavmarl(train + " --out learned.h5", dir.path());
   const auto random = run_uavmarl(
       "eval " + kTinyWorld + " --policy random" + count + " --seed 5 --quiet --out random.h5",
       dir.path());

@@ -220,7 +220,11 @@ TEST(SweepCommand, BadInputExitsTwoAndWritesNothing) {
       {"--shard a/b", "--shard 'a/b'"},
   };
   for (const auto& [option, message] : cases) {
-    const auto r = test::run_uavmarl(kHeuristic + " " + option, dir.path());
+    // "--fleet 2,0" replaces kHeuristic's --fleet: an option may be given once.
+    const auto space = option.find(' ');
+    const auto r = test::run_uavmarl(
+        test::with_option(kHeuristic, option.substr(2, space - 2), option.substr(space + 1)),
+        dir.path());
     EXPECT_EQ(r.exit_code, 2) << option << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << option << "\n" << r.output;
     EXPECT_FALSE(fs::exists(dir.path() + "/results")) << option;
@@ -234,7 +238,7 @@ TEST(SweepCommand, RefusesAFolderOfAnotherSweepConfiguration) {
   const auto before = stamps(out);
 
   // A changed axis list: the manifest in sweep.h5 says so.
-  const auto axes = test::run_uavmarl(kHeuristic + " --fleet 2,3,4", dir.path());
+  const auto axes = test::run_uavmarl(test::with_option(kHeuristic, "fleet", "2,3,4"), dir.path());
   EXPECT_EQ(axes.exit_code, 2) << axes.output;
   EXPECT_NE(axes.output.find("sweep.h5' was written by a different sweep configuration"),
             std::string::npos)
@@ -243,7 +247,7 @@ TEST(SweepCommand, RefusesAFolderOfAnotherSweepConfiguration) {
       << axes.output;
   // A changed key, with the manifest gone: the cell files say so.
   fs::remove(out + "/sweep.h5");
-  const auto key = test::run_uavmarl(kHeuristic + " --episodes 4", dir.path());
+  const auto key = test::run_uavmarl(test::with_option(kHeuristic, "episodes", "4"), dir.path());
   EXPECT_EQ(key.exit_code, 2) << key.output;
   EXPECT_NE(key.output.find("greedy-n2-l0.2-s0.h5' was written by a different sweep"),
             std::string::npos)

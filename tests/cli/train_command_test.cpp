@@ -178,7 +178,8 @@ TEST(TrainCommand, RefusesToThrowAwayOrMisuseAnInterruptedRun) {
   // --overwrite starts again.
   fs::rename(dir.file("good.ckpt"), dir.file("run.h5.ckpt"));
   const auto fresh = test::run_uavmarl(
-      "train " + kRun + " --train.env_steps 2000 --out run.h5 --overwrite", dir.path());
+      test::with_option("train " + kRun, "train.env_steps", "2000") + " --out run.h5 --overwrite",
+      dir.path());
   EXPECT_EQ(fresh.exit_code, 0) << fresh.output;
   EXPECT_FALSE(fs::exists(dir.file("run.h5.ckpt")));
 }

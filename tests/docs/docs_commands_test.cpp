@@ -188,7 +188,7 @@ std::string script_for(const std::vector<std::string>& commands, const fs::path&
     script += "echo " + single_quoted(">>> " + run.command) + "; SECONDS=0\n";
     if (run.kind == Kind::kServe) {
       // Listening, then SIGINT: serve's clean stop is exit 130.
-      script += "out=$(timeout --preserve-status -s INT 4 " + run.command +
+      script += "out=$(timeout --preserve-status -s INT 2 " + run.command +
                 " 2>&1); rc=$?; echo \"$out\"\n"
                 "if [ $rc -ne 130 ] || ! grep -q 'serving' <<<\"$out\"; then echo " +
                 single_quoted("FAILED (not serving, or exit other than 130): " + written) +
@@ -290,14 +290,41 @@ TEST(DocsCommands, OverridesReplaceTheWrittenValueOrAreAdded) {
             (std::vector<std::string>{"a b", "c", "d '#' \"x # y\""}));
 }
 
-class DocumentCommands : public ::testing::TestWithParam<std::string> {};
+// Documents whose commands do not build on each other (each needs only the main job): each
+// command runs in a folder of its own, as a test of its own, so that ctest runs them side by
+// side and each stays within the per-test time limit.
+const std::set<std::string> kCommandsApart = {"experiments/paper/README" + kExt};
+
+struct Part {
+  std::string document;
+  int command = -1;  // the one command run after the main job, or -1: all, in order
+};
+
+std::vector<Part> parts() {
+  std::vector<Part> all;
+  for (const auto& document : kRunDocuments) {
+    if (kCommandsApart.count(document) == 0) {
+      all.push_back({document, -1});
+      continue;
+    }
+    const auto commands = commands_of(document);
+    for (size_t c = 1; c < commands.size(); ++c) all.push_back({document, static_cast<int>(c)});
+  }
+  return all;
+}
+
+class DocumentCommands : public ::testing::TestWithParam<Part> {};
 
 TEST_P(DocumentCommands, RunInOrderInAFreshFolder) {
   const uavmarl::test::ScratchDir dir;
   const fs::path folder = dir.path();
   make_newcomer_folder(folder);
-  const auto commands = commands_of(GetParam());
+  auto commands = commands_of(GetParam().document);
   ASSERT_GT(commands.size(), 1u);
+  if (GetParam().command >= 0) {
+    ASSERT_LT(static_cast<size_t>(GetParam().command), commands.size());
+    commands = {commands[0], commands[GetParam().command]};
+  }
   const fs::path script = folder / "commands.sh";
   {
     std::ofstream out(script);
@@ -310,9 +337,12 @@ TEST_P(DocumentCommands, RunInOrderInAFreshFolder) {
   EXPECT_NE(r.output.find("all commands ran"), std::string::npos) << r.output;
 }
 
-INSTANTIATE_TEST_SUITE_P(Documents, DocumentCommands, ::testing::ValuesIn(kRunDocuments),
+INSTANTIATE_TEST_SUITE_P(Documents, DocumentCommands, ::testing::ValuesIn(parts()),
                          [](const auto& info) {
-                           std::string name = info.param;
+                           std::string name = info.param.document;
+                           if (info.param.command >= 0) {
+                             name += "_command" + std::to_string(info.param.command);
+                           }
                            for (char& c : name) {
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            }

@@ -4,9 +4,25 @@
 
 #include "tests/support/scratch_dir.h"  // the scratch directory most command tests use
 
+#include <regex>
 #include <string>
 
 namespace uavmarl::test {
+
+// COMMAND with `--OPTION VALUE`: its written value replaced, or the option appended. The
+// command line refuses an option given twice (cli/README.md), so a test that changes one
+// setting of a shared command line replaces it.
+inline std::string with_option(const std::string& command, const std::string& option,
+                               const std::string& value) {
+  const std::regex written(
+      "( --" + std::regex_replace(option, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+      ")(=| )('[^']*'|[^ ]+)");
+  if (std::regex_search(command, written)) {
+    return std::regex_replace(command, written, "$1 " + value,
+                              std::regex_constants::format_first_only);
+  }
+  return command + " --" + option + " " + value;
+}
 
 struct CommandResult {
   int exit_code = -1;
