@@ -125,12 +125,16 @@ if(UAVMARL_ALGO_SOURCES)
   add_library(uavmarl_algorithms SHARED ${UAVMARL_ALGO_SOURCES})
   # Like a layer (core/CMakeLists.txt): it sees its own headers and the layers it builds on.
   uavmarl_expose(algorithms algorithms)
-  target_include_directories(uavmarl_algorithms PUBLIC ${UAVMARL_LAYER_TREES}/algorithms)
+  target_include_directories(uavmarl_algorithms PUBLIC
+                             $<BUILD_INTERFACE:${UAVMARL_LAYER_TREES}/algorithms>
+                             $<INSTALL_INTERFACE:include/uavmarl>)
+  set_target_properties(uavmarl_algorithms PROPERTIES EXPORT_NAME algorithms INSTALL_RPATH "$ORIGIN")
   target_link_libraries(uavmarl_algorithms PUBLIC uavmarl_train)
   target_link_options(uavmarl_algorithms PRIVATE -Wl,--no-undefined)
 else()
   add_library(uavmarl_algorithms INTERFACE)
   target_link_libraries(uavmarl_algorithms INTERFACE uavmarl_train)
+  set_target_properties(uavmarl_algorithms PROPERTIES EXPORT_NAME algorithms)
 endif()
 
 # Plug-ins are shared libraries in <build>/plugins, next to the executable.
@@ -146,12 +150,14 @@ uavmarl_expose(cli cli)
 target_include_directories(uavmarl_cli PUBLIC ${UAVMARL_LAYER_TREES}/cli)
 add_executable(uavmarl cli/main.cpp)
 target_link_libraries(uavmarl PRIVATE uavmarl_cli)
-set_target_properties(uavmarl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set_target_properties(uavmarl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                         INSTALL_RPATH "$ORIGIN/../lib")
 add_dependencies(uavmarl uavmarl_default_plugins)
 
-get_property(UAVMARL_LAYER_TARGETS GLOBAL PROPERTY UAVMARL_LAYERS)
-install(TARGETS uavmarl ${UAVMARL_LAYER_TARGETS} uavmarl_algorithms
-        RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
+# Installing (README.md, "Installing"): the executable, the layers' libraries, the default
+# plug-ins, the headers a plug-in needs, a CMake package and the Python package
+# (plugins/install.cmake), and a Debian package from them (cpack -G DEB).
+include(plugins/install.cmake)
 
 if(UAVMARL_TESTS)
   enable_testing()

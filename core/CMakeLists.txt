@@ -26,7 +26,10 @@ function(uavmarl_add_layer name)
   endforeach()
   set(target uavmarl_${name})
   add_library(${target} SHARED ${sources})
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${tree}>)
+  # Installed, every layer's headers sit under include/uavmarl (README.md, "Installing").
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${tree}>
+                                              $<INSTALL_INTERFACE:include/uavmarl>)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} INSTALL_RPATH "$ORIGIN")
   list(TRANSFORM LAYER_LAYERS PREPEND uavmarl_)
   target_link_libraries(${target} PUBLIC ${LAYER_LAYERS} ${LAYER_PUBLIC} PRIVATE ${LAYER_PRIVATE})
   target_link_options(${target} PRIVATE -Wl,--no-undefined)
@@ -70,3 +73,4 @@ uavmarl_add_layer(bench PATHS core/bench LAYERS serve osm train PUBLIC nlohmann_
 add_library(uavmarl_core INTERFACE)
 get_property(layers GLOBAL PROPERTY UAVMARL_LAYERS)
 target_link_libraries(uavmarl_core INTERFACE ${layers})
+set_target_properties(uavmarl_core PROPERTIES EXPORT_NAME core)

@@ -2,8 +2,11 @@
 # plugin_api.h, and nothing above.
 uavmarl_expose(plugins plugins)
 add_library(uavmarl_plugin_api INTERFACE)
-target_include_directories(uavmarl_plugin_api INTERFACE ${UAVMARL_LAYER_TREES}/plugins)
+target_include_directories(uavmarl_plugin_api INTERFACE
+                           $<BUILD_INTERFACE:${UAVMARL_LAYER_TREES}/plugins>
+                           $<INSTALL_INTERFACE:include/uavmarl>)
 target_link_libraries(uavmarl_plugin_api INTERFACE uavmarl_train)
+set_target_properties(uavmarl_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 
 add_library(uavmarl_plugin_loader STATIC plugin_loader.cpp)
 target_link_libraries(uavmarl_plugin_loader PUBLIC uavmarl_plugin_api ${CMAKE_DL_LIBS})
@@ -16,7 +19,8 @@ function(uavmarl_add_plugin name)
   set_target_properties(${name} PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${UAVMARL_PLUGIN_OUTPUT_DIR}
     PREFIX "lib"
-    CXX_VISIBILITY_PRESET hidden)
+    CXX_VISIBILITY_PRESET hidden
+    INSTALL_RPATH "$ORIGIN/../..")
   install(TARGETS ${name} LIBRARY DESTINATION lib/uavmarl/plugins)
 endfunction()
 

@@ -4,7 +4,13 @@
 # prints each step's time. Run it before changing set-up: a machine that built the project
 # before proves nothing, since what was installed by hand there hides what setup.sh lacks.
 #
-#   scripts/fresh-debian.sh [--keep] [--root DIR]
+#   scripts/fresh-debian.sh [--keep] [--root DIR] [--deb FILE]
+#
+# With --deb FILE (a package `cpack -G DEB` made in build/: README.md, "Installing") it runs,
+# instead of the README's commands, what a cluster admin does: `apt-get install ./FILE` in
+# the new root, then the README's main job with the installed /usr/bin/uavmarl, and `import
+# uavmarl` stepping a VecEnv, with no build tree there; the main job's printed evaluation
+# must equal the build tree's (it runs here first).
 #
 # Needs root, network access to the package archive (this machine's apt sources are used),
 # about 6 GiB of disk in DIR (default: a new folder under /var/tmp), and 20-30 minutes on
@@ -14,6 +20,7 @@
 set -euo pipefail
 keep=false
 root=""
+deb=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --keep) keep=true ;;
@@ -22,7 +29,11 @@ while [ $# -gt 0 ]; do
       # Absolute before the cd below, so that a relative one does not land in the tree.
       root=$(realpath -m "$2")
       shift ;;
-    *) echo "fresh-debian.sh: unknown option '$1' (allowed: --keep, --root DIR)" >&2; exit 2 ;;
+    --deb)
+      [ $# -ge 2 ] && [ -f "$2" ] || { echo "fresh-debian.sh: --deb needs a .deb file" >&2; exit 2; }
+      deb=$(realpath "$2")
+      shift ;;
+    *) echo "fresh-debian.sh: unknown option '$1' (allowed: --keep, --root DIR, --deb FILE)" >&2; exit 2 ;;
   esac
   shift
 done
@@ -77,6 +88,42 @@ done
 # The working tree as it is (tracked and untracked files git does not ignore).
 mkdir -p "$root/root/uavmarl"
 git ls-files -co --exclude-standard -z | tar --null -T - -cf - | tar -xf - -C "$root/root/uavmarl"
+
+if [ -n "$deb" ]; then
+  # The package alone: the experiment file of the main job is the one thing taken from the
+  # tree, into a folder that holds no build.
+  in_root() {
+    chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb \
+      bash -c "cd /root/job && $1"
+  }
+  mkdir -p "$root/root/job/experiments/quick"
+  cp experiments/quick/ppo-brussels.ini "$root/root/job/experiments/quick/"
+  cp "$deb" "$root/root/job/"
+  main_job="uavmarl train --config experiments/quick/ppo-brussels.ini --overwrite"
+  step_start=$(date +%s)
+  (cd "$(mktemp -d)" && mkdir -p experiments/quick && cp "$OLDPWD/experiments/quick/ppo-brussels.ini" experiments/quick/ &&
+   "$OLDPWD/build/uavmarl" ${main_job#uavmarl } 2>&1 | grep -v "^\[\|wall\|s/\|samples" > /tmp/fresh-debian-deb-tree.txt)
+  elapsed "main job in the build tree" "$step_start"
+  step_start=$(date +%s)
+  in_root "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq ./$(basename "$deb")" \
+    > "$root/step.log" 2>&1 || { tail -30 "$root/step.log"; exit 1; }
+  elapsed "apt-get install ./$(basename "$deb")" "$step_start"
+  step_start=$(date +%s)
+  in_root "$main_job" > "$root/step.log" 2>&1 || { tail -30 "$root/step.log"; exit 1; }
+  grep -v "^\[\|wall\|s/\|samples" "$root/step.log" > /tmp/fresh-debian-deb-installed.txt
+  elapsed "main job with the installed uavmarl" "$step_start"
+  status=0
+  if diff /tmp/fresh-debian-deb-tree.txt /tmp/fresh-debian-deb-installed.txt; then
+    echo "main job: the installed package prints the build tree's figures"
+  else
+    echo "main job: the installed package's figures differ from the build tree's" >&2
+    status=1
+  fi
+  in_root "python3 -c 'import uavmarl, numpy; e = uavmarl.VecEnv(4, uavmarl.make_config(), seed=0); e.reset(); [e.step(numpy.zeros(e.rewards.shape, numpy.int8)) for _ in range(100)]; print(\"import uavmarl:\", uavmarl.__file__, \"VecEnv stepped\")'" \
+    || status=1
+  elapsed "all" "$start"
+  exit $status
+fi
 
 # The README's two commands, exactly as it writes them, one step of each at a time.
 mapfile -t commands < <(awk '/^```sh$/{block=1; next} /^```/{block=0} block && !/^#/' README.md | head -2)

@@ -18,6 +18,8 @@ packages=(
   libosmium2-dev osmium-tool bzip2
   # the Slurm test: a one-node cluster on localhost
   slurm-wlm munge
+  # cpack -G DEB: dpkg-shlibdeps computes the package's dependencies, file tells it the ELF files
+  dpkg-dev file
 )
 
 # --list prints the packages and changes nothing (tests/setup/setup_packages_test.py reads it).

@@ -18,6 +18,9 @@ add_dependencies(uavmarl_tests uavmarl uavmarl_default_plugins)
 # tested in C++ (tests/plugins/python/) whether or not the module is built.
 target_sources(uavmarl_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/python/batch_env.cpp
                                      ${CMAKE_SOURCE_DIR}/plugins/python/batch_policy.cpp)
+# The template plug-in's loss (plugins/template/), tested here; the plug-in itself is built
+# out of tree against an installed uavmarl (tests/plugins/out_of_tree_test.py).
+target_sources(uavmarl_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/template/spo_loss.cpp)
 gtest_discover_tests(uavmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The programs the tests run besides uavmarl, found in Debian's system folders only (not
@@ -30,6 +33,7 @@ set(UAVMARL_TEST_PROGRAMS
   ffmpeg ffprobe                                     # episode videos
   chromium                                           # the serve page's browser test
   readelf                                            # the libraries the layers test reads
+  dpkg-shlibdeps file dpkg-deb                       # the Debian package cpack makes
   munged slurmctld slurmd sbatch scontrol squeue scancel sinfo)  # the Slurm test
 set(UAVMARL_TEST_PROGRAM_PATHS "")
 foreach(program ${UAVMARL_TEST_PROGRAMS})
@@ -76,6 +80,15 @@ add_test(NAME layers
                  --source ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR}
                  --readelf "${UAVMARL_TEST_PROGRAM_READELF}")
 set_tests_properties(layers PROPERTIES TIMEOUT 300 LABELS setup)
+
+# The template plug-in (plugins/template/) built against an installed uavmarl from a copy
+# outside the tree, trained, evaluated, put through the conformance suite, and refused when
+# built for another plug-in API version.
+add_test(NAME plugin_out_of_tree
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plugins/out_of_tree_test.py
+                 --source ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR}
+                 --tests $<TARGET_FILE:uavmarl_tests>)
+set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 600)
 
 # Plug-ins the loader tests load: one good, three broken in different ways.
 foreach(fixture extra_policy no_entry wrong_version duplicate_greedy)

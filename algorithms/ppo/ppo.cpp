@@ -60,7 +60,8 @@ Ppo::Ppo(const TrainContext& context, const PpoVariant& variant)
       rollout_(envs_.agents(), ppo_fragment_length(config_, train_, context.env.fleet_size),
                input_size(context.env, variant), variant.centralised_critic),
       kl_coeff_(config_.kl_coeff),
-      obs_size_(rollout_.observation_size()) {
+      obs_size_(rollout_.observation_size()),
+      surrogate_(variant.surrogate) {
   check_shaping_gamma(context.env, config_.gamma, variant.section + ".gamma");
   if (variant.shared_trunk && variant.centralised_critic) {
     throw std::logic_error("Ppo: a shared trunk cannot have a centralised critic");
@@ -178,7 +179,7 @@ void Ppo::learn_minibatch(std::span<const int> indices, LearnTotals& totals) {
     part_sums_[p] = parts_[p].accumulate_gradient(
         rollout_,
         value_norm_ ? std::span<const float>(normalized_targets_) : rollout_.value_targets(),
-        minibatch_part(indices, parts, p), inv_m, config_, kl_coeff_);
+        minibatch_part(indices, parts, p), inv_m, config_, kl_coeff_, surrogate_);
   });
   nn::ParameterSet<float>& params = net_->params();
   for (size_t p = 1; p < parts; ++p) {  // in a fixed order, so the sum has fixed bits

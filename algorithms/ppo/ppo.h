@@ -30,6 +30,7 @@
 #include "algorithms/common/rollout.h"
 #include "algorithms/common/value_normalizer.h"
 #include "algorithms/ppo/ppo_config.h"
+#include "algorithms/ppo/ppo_loss.h"
 #include "algorithms/ppo/ppo_minibatch.h"
 #include "core/algorithm.h"
 #include "core/env/vec_env.h"
@@ -45,6 +46,7 @@ struct PpoVariant {
   bool centralised_critic = false;  // the critic reads [observation ; global state] (mappo)
   bool vf_normalize = false;        // the critic learns normalised value targets (mappo)
   bool obs_normalize = false;       // the network reads normalised observations
+  SurrogateFn surrogate = &ppo_surrogate;  // the per-sample policy loss (ppo_loss.h)
 };
 
 class Ppo final : public Algorithm {
@@ -73,6 +75,7 @@ class Ppo final : public Algorithm {
   Rollout rollout_;
   double kl_coeff_;
   int obs_size_ = 0;  // the network's input rows: the observation, or the centralised input
+  SurrogateFn surrogate_;  // the variant's per-sample policy loss
 
   std::vector<int> order_;  // the samples, reshuffled each epoch
   std::vector<PpoMinibatchPart> parts_;

@@ -12,6 +12,9 @@ struct SurrogateTerm {
   double dloss_dlogp;  // d loss / d logp: -A r where the unclipped term is the minimum, else 0
 };
 SurrogateTerm ppo_surrogate(double advantage, double logp, double logp_old, double clip);
+// A per-sample policy loss with ppo_surrogate's arguments: what a PPO variant may replace
+// (PpoVariant::surrogate; plugins/template/ is an algorithm plug-in that does).
+using SurrogateFn = SurrogateTerm (*)(double advantage, double logp, double logp_old, double clip);
 
 struct ValueTerm {
   double loss;          // clamp((V - target)^2, 0, vf_clip), before vf_coeff

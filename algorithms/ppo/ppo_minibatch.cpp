@@ -23,7 +23,7 @@ PpoMinibatchPart::PpoMinibatchPart(PolicyValueNet* net, std::unique_ptr<PolicyVa
 
 PpoMinibatchPart::Sums PpoMinibatchPart::accumulate_gradient(
     const Rollout& rollout, std::span<const float> value_targets, std::span<const int> indices,
-    double inv_minibatch, const PpoConfig& config, double kl_coeff) {
+    double inv_minibatch, const PpoConfig& config, double kl_coeff, SurrogateFn surrogate) {
   const int n = static_cast<int>(indices.size());
   // Views of the first n columns: the buffers keep their capacity, nothing allocates.
   auto obs = obs_.leftCols(n);
@@ -53,7 +53,7 @@ PpoMinibatchPart::Sums PpoMinibatchPart::accumulate_gradient(
   for (int j = 0; j < n; ++j) {
     const size_t k = static_cast<size_t>(indices[j]);
     const SurrogateTerm term =
-        ppo_surrogate(rollout.advantages()[k], logp(j), rollout.log_probs()[k], config.clip_param);
+        surrogate(rollout.advantages()[k], logp(j), rollout.log_probs()[k], config.clip_param);
     sums.policy_loss += term.loss * inv_minibatch;
     const double log_ratio = logp(j) - rollout.log_probs()[k];
     const double ratio = std::exp(log_ratio);

@@ -13,6 +13,7 @@
 #include "algorithms/common/policy_value_net.h"
 #include "algorithms/common/rollout.h"
 #include "algorithms/ppo/ppo_config.h"
+#include "algorithms/ppo/ppo_loss.h"
 #include "core/nn/categorical.h"
 
 namespace uavmarl {
@@ -34,7 +35,8 @@ class PpoMinibatchPart {
   // per sample, are what the critic regresses on: the rollout's, or normalised ones.
   Sums accumulate_gradient(const Rollout& rollout, std::span<const float> value_targets,
                            std::span<const int> indices, double inv_minibatch,
-                           const PpoConfig& config, double kl_coeff);
+                           const PpoConfig& config, double kl_coeff,
+                           SurrogateFn surrogate = &ppo_surrogate);
 
   PolicyValueNet& net() { return *net_; }
 

@@ -39,6 +39,14 @@ foreach(source ${UAVMARL_PYTHON_SOURCES})
   get_filename_component(name ${source} NAME)
   configure_file(${source} ${UAVMARL_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
 endforeach()
+# Installed (plugins/install.cmake): the package goes where Debian's python3 looks, under the
+# prefix; the module finds the libraries three folders up and the default plug-ins in
+# lib/uavmarl/plugins (uavmarl/__init__.py).
+set(UAVMARL_PYTHON_INSTALL_DIR lib/python3/dist-packages/uavmarl CACHE STRING
+    "Where cmake --install puts the Python package, under the prefix")
+set_target_properties(uavmarl_python PROPERTIES INSTALL_RPATH "$ORIGIN/../../..")
+install(TARGETS uavmarl_python LIBRARY DESTINATION ${UAVMARL_PYTHON_INSTALL_DIR})
+install(FILES ${UAVMARL_PYTHON_SOURCES} DESTINATION ${UAVMARL_PYTHON_INSTALL_DIR})
 # The interpreter the tests (tests/python/) run the package with.
 set_property(GLOBAL PROPERTY UAVMARL_PYTHON_INTERPRETER ${Python_EXECUTABLE})
 message(STATUS "uavmarl: the Python module goes to ${UAVMARL_PYTHON_PACKAGE_DIR} "

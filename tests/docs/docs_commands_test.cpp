@@ -48,7 +48,11 @@ const std::map<std::string, std::string> kNotRun = {
     {"experiments/slurm/README" + kExt,
      "its blocks are the job-array script, which tests/slurm/slurm_sweep_test.py submits to a "
      "real Slurm (and tests/docs/readme_sbatch_test.cpp checks is shown whole), and the sbatch "
-     "commands, which need a cluster"}};
+     "commands, which need a cluster"},
+    {"plugins/template/README" + kExt,
+     "its commands install into a prefix and build a plug-in out of the tree: "
+     "tests/plugins/out_of_tree_test.py runs each of them (install, configure, build, train, "
+     "eval, the conformance suite, a plug-in of another API version)"}};
 
 // LINE without a trailing comment (a # after a blank, outside quotes), trailing blanks
 // dropped: the test's overrides go after the command's own words.

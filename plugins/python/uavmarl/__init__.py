@@ -19,12 +19,15 @@ __version__ = _uavmarl.__version__
 
 
 def _load_default_plugins():
-    # The default plug-ins (random, greedy) live in <build>/plugins, two folders above this
-    # package (build/python/uavmarl); the package is used from the build tree.
+    # The default plug-ins (random, greedy): in the build tree they live in <build>/plugins,
+    # two folders above this package (build/python/uavmarl); installed, in
+    # <prefix>/lib/uavmarl/plugins, three above it (<prefix>/lib/python3/dist-packages/uavmarl).
     here = _os.path.dirname(_os.path.abspath(__file__))
-    directory = _os.path.normpath(_os.path.join(here, "..", "..", "plugins"))
-    if _os.path.isdir(directory):
-        _uavmarl.load_plugin_directory(directory)
+    for relative in (("..", "..", "plugins"), ("..", "..", "..", "uavmarl", "plugins")):
+        directory = _os.path.normpath(_os.path.join(here, *relative))
+        if _os.path.isdir(directory):
+            _uavmarl.load_plugin_directory(directory)
+            return
 
 
 _load_default_plugins()
