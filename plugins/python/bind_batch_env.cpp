@@ -3,10 +3,13 @@
 // actions into the batch's own int8 buffer, checking each, and steps without the GIL.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <string>
 #include <type_traits>
 
 #include "core/env/env_keys.h"
+#include "core/env/global_state.h"
+#include "core/env/observation_bounds.h"
 #include "core/env/observation_layout.h"
 #include "core/eval/episode_columns.h"
 #include "plugins/python/batch_env.h"
@@ -147,6 +150,15 @@ py::dict state_dict(const BatchEnv& batch, int k) {
   return out;
 }
 
+// (low, high) as two float32 arrays, for a Box.
+py::tuple bounds_arrays(const FloatBounds& bounds) {
+  const auto size = static_cast<py::ssize_t>(bounds.low.size());
+  py::array_t<float> low(size), high(size);
+  std::copy(bounds.low.begin(), bounds.low.end(), low.mutable_data());
+  std::copy(bounds.high.begin(), bounds.high.end(), high.mutable_data());
+  return py::make_tuple(low, high);
+}
+
 void check_env_index(const BatchEnv& batch, int k) {
   if (k < 0 || k >= batch.num_envs()) {
     throw py::index_error("environment " + std::to_string(k) + "; the batch has " +
@@ -169,6 +181,30 @@ void bind_batch_env(py::module_& module) {
       .def_property_readonly("auto_reset", &BatchEnv::auto_reset)
       .def_property_readonly("observation_layout",
                              [](const BatchEnv& b) { return observation_layout(b.config()); })
+      .def_property_readonly(
+          "observation_bounds",
+          [](const BatchEnv& b) { return bounds_arrays(observation_bounds(b.config())); },
+          "(low, high): the bounds of every observation float (core/env/observation_bounds.h)")
+      .def_property_readonly("global_state_size",
+                             [](const BatchEnv& b) { return global_state_size(b.config()); })
+      .def_property_readonly(
+          "global_state_bounds",
+          [](const BatchEnv& b) { return bounds_arrays(global_state_bounds(b.config())); })
+      .def(
+          "global_state",
+          [](const BatchEnv& b, int k, int uav) {
+            check_env_index(b, k);
+            if (uav < 0 || uav >= b.fleet_size()) {
+              throw py::index_error("UAV " + std::to_string(uav) + "; the fleet has " +
+                                    std::to_string(b.fleet_size()));
+            }
+            py::array_t<float> out(global_state_size(b.config()));
+            write_global_state(b.env(k), uav, out.mutable_data());
+            return out;
+          },
+          py::arg("k"), py::arg("uav"),
+          "Environment k's global state (core/env/global_state.h), task offsets relative to "
+          "UAV uav; a new array")
       .def("observations_view",
            [](const Batch& b) {
              return numpy_view(b, b->observations().data(), py::dtype::of<float>(),

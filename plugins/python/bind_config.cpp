@@ -37,6 +37,31 @@ void bind_config(py::module_& module) {
       .def("to_ini", &config::Config::to_ini, py::arg("with_comments") = true,
            "The whole configuration as INI text, as result files store it.")
       .def("__eq__", [](const config::Config& a, const config::Config& b) { return a == b; })
+      // Pickling (and so copy.deepcopy): the keys not at their default, as (key, INI text,
+      // origin), set again on the defaults of this module's schema, so a copy has the same
+      // values and origins. A key of a plug-in the unpickling process has not loaded is
+      // refused there as unknown.
+      .def(py::pickle(
+          [](const config::Config& c) {
+            py::list given;
+            for (const auto& key : c.schema().key_names()) {
+              if (c.is_default(key)) continue;
+              given.append(py::make_tuple(key, c.get_text(key), c.origin(key)));
+            }
+            return py::make_tuple(1, given);
+          },
+          [](const py::tuple& state) {
+            if (state.size() != 2 || state[0].cast<int>() != 1) {
+              throw py::value_error("uavmarl.Config: not a pickled Config of this version");
+            }
+            config::Config c = make_config(module_registry(), {});
+            for (const auto& item : state[1].cast<py::list>()) {
+              const auto entry = item.cast<py::tuple>();
+              c.set(entry[0].cast<std::string>(), entry[1].cast<std::string>(),
+                    entry[2].cast<std::string>());
+            }
+            return c;
+          }))
       .def("__repr__", [](const config::Config& c) {
         // The keys that differ from their defaults: what makes this configuration this one.
         std::string given;
