@@ -62,8 +62,8 @@ class ScratchDir:
 
 
 def assert_same_metrics(test, a, b):
-    """Two metrics dicts hold the same columns and values (NaN equal to NaN: a rate whose
-    class had no task is NaN in both)."""
+    """Two metrics dicts hold the same columns and values (an undefined rate is None in
+    both; NaN, as a C++-side dict would hold it, is taken as equal to NaN)."""
     test.assertEqual(sorted(a), sorted(b))
     for key in a:
         same = a[key] == b[key] or (isinstance(a[key], float) and isinstance(b[key], float)

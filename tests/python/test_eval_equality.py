@@ -35,10 +35,11 @@ def read_eval(path):
 
 
 def assert_row_matches(test, row, metrics):
-    """An /eval/episodes row equals the metrics dict of the same episode, column by column."""
+    """An /eval/episodes row equals the metrics dict of the same episode, column by column
+    (an undefined rate, NaN in the row, is None in the dict)."""
     for name, value in row.items():
         mine = metrics[name]
-        if isinstance(mine, float) and np.isnan(mine):
+        if mine is None:
             test.assertTrue(np.isnan(value), name)
         else:
             test.assertEqual(mine, value.item() if hasattr(value, "item") else value, name)

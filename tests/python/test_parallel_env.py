@@ -38,7 +38,11 @@ class Api(unittest.TestCase):
         # 27 + 3 (N - 1) floats (core/env/RULES.md section 7)
         self.assertEqual(box.shape, (30,))
         self.assertEqual(box.dtype, np.float32)
-        self.assertTrue(np.all(np.isinf(box.low)) and np.all(np.isinf(box.high)))
+        # True bounds from the layout (core/env/observation_bounds.h): own x in [0, 9/10]
+        # on the 10 x 10 grid, offsets within +-9/10, fractions in [0, 1].
+        self.assertEqual((box.low[0], box.high[0]), (0.0, np.float32(9) * np.float32(0.1)))
+        self.assertEqual((box.low[5], box.high[5]), (-box.high[0], box.high[0]))
+        self.assertEqual((box.low[2], box.high[2]), (0.0, 1.0))
         space = env.action_space("uav_0")
         self.assertIsInstance(space, uavmarl.Discrete)
         self.assertEqual(space.n, 5)

@@ -62,8 +62,8 @@ def assert_rows(test, rows, played):
     for row, metrics in zip(rows, played):
         for name, value in row.items():
             value = value.item() if hasattr(value, "item") else value
-            if isinstance(value, float) and np.isnan(value):
-                test.assertTrue(np.isnan(metrics[name]), name)
+            if isinstance(value, float) and np.isnan(value):  # undefined: None in the dict
+                test.assertIsNone(metrics[name], name)
             else:
                 test.assertEqual(metrics[name], value, f"episode {row['episode']}: {name}")
 

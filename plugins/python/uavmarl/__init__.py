@@ -29,6 +29,7 @@ def _load_default_plugins():
 
 _load_default_plugins()
 
+from ._compat import compatibility  # noqa: E402
 from .config import Config, make_config  # noqa: E402
 from .spaces import Box, Discrete  # noqa: E402
 from .parallel_env import ParallelEnv  # noqa: E402
@@ -51,5 +52,5 @@ def algorithm_names():
 
 __all__ = [
     "Box", "Config", "Discrete", "ParallelEnv", "Policy", "VecEnv", "algorithm_names",
-    "episode_seed", "load_plugin", "make_config", "policy_names",
+    "compatibility", "episode_seed", "load_plugin", "make_config", "policy_names",
 ]

@@ -1,5 +1,6 @@
 """What ParallelEnv and VecEnv share: agent names and spaces."""
 
+import math
 import numbers
 
 import numpy as np
@@ -13,10 +14,17 @@ def agent_names(fleet_size):
     return [f"uav_{i}" for i in range(fleet_size)]
 
 
-def observation_box(observation_size):
-    # Offsets are bounded by the grid, but a late task's remaining time is not, so the box
-    # does not claim finite bounds it cannot keep.
-    return Box(-np.inf, np.inf, (observation_size,), np.float32)
+def observation_box(batch):
+    """The observation space: every float's true bounds, from the layout and the
+    configuration (core/env/observation_bounds.h)."""
+    low, high = batch.observation_bounds
+    return Box(low, high, (batch.observation_size,), np.float32)
+
+
+def state_box(batch):
+    """The global state's space (core/env/global_state.h), bounded likewise."""
+    low, high = batch.global_state_bounds
+    return Box(low, high, (batch.global_state_size,), np.float32)
 
 
 def action_discrete():
@@ -36,3 +44,9 @@ def whole_number(name, value, minimum):
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:
         raise ValueError(f"{name}: {value!r}; allowed: integer >= {minimum}")
     return int(value)
+
+
+def without_nan(metrics):
+    """METRICS with None for NaN (a rate of a class that had no task, the latency of an
+    episode that delivered nothing), so that equal episodes give equal dicts (NaN != NaN)."""
+    return {k: None if isinstance(v, float) and math.isnan(v) else v for k, v in metrics.items()}

@@ -4,8 +4,15 @@ C++ side and rewritten in place by every step (no copy, no allocation per step).
 import numpy as np
 
 from . import _uavmarl
-from ._agents import action_discrete, agent_names, observation_box, whole_number
+from ._agents import action_discrete, agent_names, observation_box, whole_number, without_nan
+from ._compat import gymnasium
 from .config import resolve_config
+
+
+def _same_step_autoreset():
+    """gymnasium.vector.AutoresetMode.SAME_STEP (Gymnasium >= 1.1), or its value."""
+    mode = getattr(getattr(gymnasium, "vector", None), "AutoresetMode", None)
+    return mode.SAME_STEP if mode is not None else "SameStep"
 
 
 class VecEnv:
@@ -28,6 +35,9 @@ class VecEnv:
     `uavmarl eval --seed S`, seeded uavmarl.episode_seed(S, episode), whatever `threads`.
     """
 
+    metadata = {"name": "uavmarl_v0", "render_modes": [], "autoreset_mode": _same_step_autoreset()}
+    render_mode = None
+
     def __init__(self, num_envs, config=None, seed=None, threads=1):
         self.config = resolve_config(config)
         if seed is None:
@@ -48,7 +58,7 @@ class VecEnv:
         self._step = core.step
         self.possible_agents = agent_names(core.fleet_size)
         self.agents = self.possible_agents
-        self.single_observation_space = observation_box(core.observation_size)
+        self.single_observation_space = observation_box(core)
         self.single_action_space = action_discrete()
 
     num_envs = property(lambda self: self._core.num_envs)
@@ -57,6 +67,14 @@ class VecEnv:
     threads = property(lambda self: self._core.threads)
     seed = property(lambda self: self._core.seed)
     observation_layout = property(lambda self: self._core.observation_layout)
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def __str__(self):
+        return (f"uavmarl.VecEnv: {self.num_envs} environments of {self.num_agents} UAVs, "
+                f"seed {self.seed}, {self.threads} thread(s)")
 
     def observation_space(self, agent=None):
         return self.single_observation_space
@@ -80,12 +98,13 @@ class VecEnv:
 
     def episode_metrics(self, k):
         """The metrics of the episode environment k ended in the last step (valid when it
-        did), named as the /eval/episodes columns, with its "episode" index and "seed"."""
-        return self._core.finished_metrics(int(k))
+        did), named as the /eval/episodes columns, with its "episode" index and "seed";
+        None where a rate is undefined (NaN in the /eval/episodes row)."""
+        return without_nan(self._core.finished_metrics(int(k)))
 
     def metrics(self, k):
-        """Environment k's current episode's metrics so far."""
-        return self._core.metrics(int(k))
+        """Environment k's current episode's metrics so far (None where undefined)."""
+        return without_nan(self._core.metrics(int(k)))
 
     def state_of_uavs(self, k):
         """Environment k's world between steps (see ParallelEnv.state_of_uavs)."""
