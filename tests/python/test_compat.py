@@ -327,6 +327,19 @@ class Modes(unittest.TestCase):
         code, output = run_child({"UAVMARL_NO_GYMNASIUM": "1"})
         self.assertEqual(code, 0, output)
 
+    def test_uavmarl_no_gymnasium_forces_the_fallback(self):
+        env = dict(os.environ, UAVMARL_NO_GYMNASIUM="1",
+                   PYTHONPATH=os.pathsep.join([STANDINS, os.environ.get("PYTHONPATH", "")]))
+        code = ("import uavmarl, gymnasium\n"
+                "env = uavmarl.ParallelEnv(None)\n"
+                "print(uavmarl.compatibility(), type(env).__mro__[1].__name__,\n"
+                "      isinstance(env.action_space('uav_0'), gymnasium.spaces.Space))\n")
+        done = subprocess.run([sys.executable, "-c", code], env=env, cwd=HERE,
+                              capture_output=True, text=True)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(done.stdout.split(), ["{'gymnasium':", "None,", "'pettingzoo':", "None}",
+                                               "object", "False"])
+
     def test_compatibility_names_what_the_module_builds_on(self):
         found = uavmarl.compatibility()
         self.assertEqual(set(found), {"gymnasium", "pettingzoo"})
