@@ -100,9 +100,12 @@ if [ -n "$deb" ]; then
   cp experiments/quick/ppo-brussels.ini "$root/root/job/experiments/quick/"
   cp "$deb" "$root/root/job/"
   main_job="uavmarl train --config experiments/quick/ppo-brussels.ini --overwrite"
+  # The job's printed results without what the clock decides: progress lines, throughput
+  # and wall times.
+  figures() { grep -v "^\[\|wall\|s/\|samples\|steps/s" | sed -E 's/ in [0-9.]+ s;/;/'; }
   step_start=$(date +%s)
   (cd "$(mktemp -d)" && mkdir -p experiments/quick && cp "$OLDPWD/experiments/quick/ppo-brussels.ini" experiments/quick/ &&
-   "$OLDPWD/build/uavmarl" ${main_job#uavmarl } 2>&1 | grep -v "^\[\|wall\|s/\|samples" > /tmp/fresh-debian-deb-tree.txt)
+   "$OLDPWD/build/uavmarl" ${main_job#uavmarl } 2>&1 | figures > /tmp/fresh-debian-deb-tree.txt)
   elapsed "main job in the build tree" "$step_start"
   step_start=$(date +%s)
   in_root "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq ./$(basename "$deb")" \
@@ -110,7 +113,7 @@ if [ -n "$deb" ]; then
   elapsed "apt-get install ./$(basename "$deb")" "$step_start"
   step_start=$(date +%s)
   in_root "$main_job" > "$root/step.log" 2>&1 || { tail -30 "$root/step.log"; exit 1; }
-  grep -v "^\[\|wall\|s/\|samples" "$root/step.log" > /tmp/fresh-debian-deb-installed.txt
+  figures < "$root/step.log" > /tmp/fresh-debian-deb-installed.txt
   elapsed "main job with the installed uavmarl" "$step_start"
   status=0
   if diff /tmp/fresh-debian-deb-tree.txt /tmp/fresh-debian-deb-installed.txt; then
