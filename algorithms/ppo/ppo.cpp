@@ -237,7 +237,8 @@ std::unique_ptr<Policy> Ppo::make_policy(bool stochastic) const {
 void register_ppo(Registry& registry) {
   registry.add_algorithm({
       .name = "ppo",
-      .description = "PPO, separate actor and critic MLPs (RLlib's but 7 keys: algorithms/LEARNING.md)",
+      .description =
+          "PPO, separate actor and critic MLPs (RLlib's but 7 keys: algorithms/LEARNING.md)",
       .key_section = "ppo",
       .declare_keys =
           [](config::Schema& schema) {

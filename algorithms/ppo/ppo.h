@@ -43,9 +43,9 @@ namespace uavmarl {
 struct PpoVariant {
   std::string section = "ppo";  // of its keys
   bool shared_trunk = false;
-  bool centralised_critic = false;  // the critic reads [observation ; global state] (mappo)
-  bool vf_normalize = false;        // the critic learns normalised value targets (mappo)
-  bool obs_normalize = false;       // the network reads normalised observations
+  bool centralised_critic = false;         // the critic reads [observation ; global state] (mappo)
+  bool vf_normalize = false;               // the critic learns normalised value targets (mappo)
+  bool obs_normalize = false;              // the network reads normalised observations
   SurrogateFn surrogate = &ppo_surrogate;  // the per-sample policy loss (ppo_loss.h)
 };
 
@@ -74,7 +74,7 @@ class Ppo final : public Algorithm {
   VecEnv envs_;
   Rollout rollout_;
   double kl_coeff_;
-  int obs_size_ = 0;  // the network's input rows: the observation, or the centralised input
+  int obs_size_ = 0;       // the network's input rows: the observation, or the centralised input
   SurrogateFn surrogate_;  // the variant's per-sample policy loss
 
   std::vector<int> order_;  // the samples, reshuffled each epoch
