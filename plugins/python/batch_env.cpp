@@ -49,10 +49,7 @@ BatchEnv::BatchEnv(const EnvConfig& config, std::shared_ptr<const Scenario> scen
 void BatchEnv::reset(uint64_t seed) { vec_.reset(seed); }
 
 void BatchEnv::reset_env(int k, uint64_t episode) {
-  if (k < 0 || k >= num_envs()) {
-    throw std::out_of_range("environment " + std::to_string(k) + " of " +
-                            std::to_string(num_envs()));
-  }
+  // The runner refuses another K (std::out_of_range); the episode's range is this API's.
   if (episode > static_cast<uint64_t>(std::numeric_limits<int>::max())) {
     throw std::invalid_argument("episode: " + std::to_string(episode) +
                                 " is beyond the last episode a seed gives (2147483647)");
